@@ -197,6 +197,71 @@ static void test_drag_srp(void)
     CHECK_EQ_INT(nadir_orbit_accel(&p, epoch(), r, v, a, NULL), NADIR_ERANGE);
 }
 
+/* Short calls between the integrator's nodes: the interpolated state
+ * against Kepler at every call, the interpolated acceleration against the
+ * point mass at the interpolated position, and the nodes themselves bit for
+ * bit equal to a run whose calls are as long as the integrator's step. */
+static void test_between_nodes(void)
+{
+    nadir_sc_t sc = sc_ball();
+    nadir_prop_cfg_t cfg;
+    nadir_prop_t p;
+    nadir_state_t s, big;
+    double r[3], v[3], q[4] = {0, 0, 0, 1}, w[3] = {0, 0, 0};
+    double worst = 0.0, worst_v = 0.0, worst_a = 0.0, t = 0.0;
+    const double gm = NADIR_GM_EARTH_M3_S2, a = 6778137.0, e = 0.001, inc = 0.9;
+    const double raan = 0.7, argp = 1.1, nu0 = 0.3;
+    static const double dts[4] = {0.1, 0.25, 1.0, 0.05};
+    long k, starts = 0, same = 0, nodes = 0;
+    nadir_prop_cfg_default(&cfg);
+    CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
+    elements_to_rv(gm, a, e, inc, raan, argp, nu0, r, v);
+    CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), r, v, q, w, NULL), NADIR_OK);
+    /* 2 hours of calls of changing length */
+    for (k = 0; t < 7200.0; k++) {
+        double dt = dts[(k / 500) % 4], rk[3], vk[3], d[3], ak[3], rn;
+        if (nadir_prop_step(&p, &s, NULL, NULL, dt) < 0) {
+            CHECK(0);
+            return;
+        }
+        starts += (s.flags & NADIR_FLAG_ORBIT_START) != 0;
+        t = (double)(s.t.tt_ns - epoch().tt_ns) / 1e9;   /* exact, unlike a sum */
+        kepler(gm, a, e, inc, raan, argp, nu0, t, rk, vk);
+        nadir_vec3_axpy(s.pos[NADIR_FRAME_ICRF].r_m, -1.0, rk, d);
+        worst = fmax(worst, nadir_vec3_norm(d));
+        nadir_vec3_axpy(s.pos[NADIR_FRAME_ICRF].v_m_s, -1.0, vk, d);
+        worst_v = fmax(worst_v, nadir_vec3_norm(d));
+        rn = nadir_vec3_norm(s.pos[NADIR_FRAME_ICRF].r_m);
+        nadir_vec3_scale(s.pos[NADIR_FRAME_ICRF].r_m, -gm / (rn * rn * rn), ak);
+        nadir_vec3_axpy(s.pos[NADIR_FRAME_ICRF].a_m_s2, -1.0, ak, d);
+        worst_a = fmax(worst_a, nadir_vec3_norm(d) / nadir_vec3_norm(ak));
+    }
+    printf("two-body LEO, 2 h of calls of 0.05..1 s between nodes %.0f s apart: "
+           "max |dr| %.3g m, |dv| %.3g m/s, |da|/|a| %.3g, %ld start(s)\n",
+           s.orbit.h_s, worst, worst_v, worst_a, starts);
+    CHECK(worst <= 1e-6);
+    CHECK(worst_v <= 1e-8);
+    CHECK(worst_a <= 1e-9);
+    CHECK(starts == 1);
+    /* nodes: calls of 1 s (a node every 17) against calls of 17 s */
+    CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), r, v, q, w, NULL), NADIR_OK);
+    CHECK_EQ_INT(nadir_state_init(&big, &p, epoch(), r, v, q, w, NULL), NADIR_OK);
+    for (k = 1; k <= 17 * 200; k++) {
+        CHECK(nadir_prop_step(&p, &s, NULL, NULL, 1.0) >= 0);
+        if (k % 17 == 0) {
+            CHECK(nadir_prop_step(&p, &big, NULL, NULL, 17.0) >= 0);
+            nodes++;
+            same += memcmp(s.pos[NADIR_FRAME_ICRF].r_m, big.pos[NADIR_FRAME_ICRF].r_m,
+                           sizeof(double) * 3) == 0
+                    && memcmp(s.pos[NADIR_FRAME_ICRF].v_m_s, big.pos[NADIR_FRAME_ICRF].v_m_s,
+                              sizeof(double) * 3) == 0;
+        }
+    }
+    CHECK_NEAR(s.orbit.h_s, 17.0, 0.0);
+    CHECK_NEAR(big.orbit.h_s, 17.0, 0.0);
+    CHECK(same == nodes);
+}
+
 static void test_restart_and_errors(void)
 {
     nadir_sc_t sc = sc_ball();
@@ -216,8 +281,18 @@ static void test_restart_and_errors(void)
     s.pos[NADIR_FRAME_ICRF].r_m[0] += 1.0;      /* changed from outside */
     CHECK(nadir_prop_step(&p, &s, NULL, NULL, 10.0) >= 0);
     CHECK((s.flags & NADIR_FLAG_ORBIT_START) != 0);
-    CHECK(nadir_prop_step(&p, &s, NULL, NULL, 5.0) >= 0);   /* new step length */
+    CHECK(nadir_prop_step(&p, &s, NULL, NULL, 10.0) >= 0);
+    CHECK((s.flags & NADIR_FLAG_ORBIT_START) == 0);
+    /* a new step length keeps the integrator's grid: no restart */
+    CHECK(nadir_prop_step(&p, &s, NULL, NULL, 5.0) >= 0);
+    CHECK((s.flags & NADIR_FLAG_ORBIT_START) == 0);
+    CHECK(nadir_prop_step(&p, &s, NULL, NULL, 0.3) >= 0);
+    CHECK((s.flags & NADIR_FLAG_ORBIT_START) == 0);
+    /* a step longer than NADIR_MAX_SUBSTEPS integrator steps restarts with
+     * a grid of its own */
+    CHECK(nadir_prop_step(&p, &s, NULL, NULL, 20000.0) >= 0);
     CHECK((s.flags & NADIR_FLAG_ORBIT_START) != 0);
+    CHECK(s.orbit.h_s > 10.0);
     /* an orbit below the density tables fails and changes nothing */
     cfg.drag = 1;
     cfg.area_m2 = 1.0;
@@ -334,6 +409,12 @@ static void test_j2_reference(void)
     e = against_reference(&cfg, J2_REF_R0_M, J2_REF_V0_M_S, J2_REF_PV, J2_REF_N, 60.0, &ev);
     printf("J2 LEO, 1 day, dt 60 s: max |dr| %.3g m, |dv| %.3g m/s\n", e, ev);
     CHECK(e <= 0.01);
+    /* calls at 10 Hz: the integrator steps every ~170 calls, the rest is
+     * interpolated between its nodes */
+    e = against_reference(&cfg, J2_REF_R0_M, J2_REF_V0_M_S, J2_REF_PV, J2_REF_N, 0.1, &ev);
+    printf("J2 LEO, 1 day, dt 0.1 s (interpolated between nodes): max |dr| %.3g m,"
+           " |dv| %.3g m/s\n", e, ev);
+    CHECK(e <= 0.01);
 }
 
 static void test_field_reference(void)
@@ -364,6 +445,7 @@ int main(void)
     test_two_body();
     test_third_body_tidal();
     test_drag_srp();
+    test_between_nodes();
     test_restart_and_errors();
     return HARNESS_DONE();
 }

@@ -106,6 +106,9 @@ typedef enum {
 /** Largest angle of orbital motion in one orbit-integrator step, rad
  *  (measured at the fastest point of the osculating orbit). */
 #define NADIR_ORBIT_STEP_ANGLE_RAD 0.02
+/** Most calls of nadir_prop_step per orbit-integrator step (when the
+ *  call's step is much shorter than the integrator's). */
+#define NADIR_ORBIT_MAX_NODE_CALLS 1000
 /** Grid of the Earth-orientation (Q) and Sun/Moon caches, s. */
 #define NADIR_ORBIT_CACHE_GRID_S 3600
 

@@ -441,13 +441,22 @@ nadir_status_t nadir_orbit_env(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
 {
     fctx_t c;
     env_t e;
-    if (mem->valid && mem->t_ns == t.tt_ns && (mem->env_valid & 1u) != 0
-        && (!want_density || (mem->env_valid & 2u) != 0)
-        && memcmp(mem->r_m, r_icrf_m, sizeof mem->r_m) == 0) {
-        /* the orbit's last evaluation was here: reuse it */
-        memcpy(out->sun_icrf_m, mem->env_sun_m, sizeof out->sun_icrf_m);
+    uint32_t both = mem->env_valid[0] & mem->env_valid[1];
+    if (mem->valid && mem->out_t_ns == t.tt_ns && t.tt_ns >= mem->tp_ns
+        && t.tt_ns <= mem->t_ns && (both & 1u) != 0
+        && (!want_density || (both & 2u) != 0)
+        && memcmp(mem->out_r_m, r_icrf_m, sizeof mem->out_r_m) == 0) {
+        /* the point the integrator last gave out: linear between its two
+         * nodes (see nadir/prop.h for the error) */
+        double s = (double)(t.tt_ns - mem->tp_ns) / (double)mem->h_ns;
+        int i;
+        for (i = 0; i < 3; i++) {
+            out->sun_icrf_m[i] = (1.0 - s) * mem->env_sun_m[0][i] + s * mem->env_sun_m[1][i];
+        }
         memcpy(out->w_earth_icrf, mem->env_w_earth, sizeof out->w_earth_icrf);
-        out->density_kg_m3 = want_density ? mem->env_rho_kg_m3 : 0.0;
+        out->density_kg_m3 = want_density ? (1.0 - s) * mem->env_rho_kg_m3[0]
+                                                + s * mem->env_rho_kg_m3[1]
+                                          : 0.0;
         return NADIR_OK;
     }
     setup(&c, p, mem, t);
@@ -543,21 +552,63 @@ static void weigh(const double w[NH], double f[NH][3], double out[3])
     }
 }
 
-/* Start the history at offset 0: accelerations at -8h .. 0 by integrating
- * backwards, then the sums from the corrector formulas at the start point:
+/* The environment of the newest node: shift the node before it into slot 0
+ * and keep e (evaluated at the node, or at its predicted point, which is
+ * ~1e-6 m away) in slot 1, with the density at r when the attitude's
+ * aerodynamic torque needs one and the forces did not compute it. */
+static void keep_node_env(fctx_t *c, nadir_orbit_mem_t *m, env_t *e, const double r[3])
+{
+    uint32_t bits = (c->need_sun && c->need_itrs) ? 1u : 0u;
+    m->env_valid[0] = m->env_valid[1];
+    memcpy(m->env_sun_m[0], m->env_sun_m[1], sizeof m->env_sun_m[0]);
+    m->env_rho_kg_m3[0] = m->env_rho_kg_m3[1];
+    if (bits != 0u && !e->have_rho && (c->p->cfg.torques & NADIR_TORQUE_AERO) != 0) {
+        double ri[3], si[3];
+        nadir_status_t st;
+        nadir_mat3_mul_vec(e->r, r, ri);
+        nadir_mat3_mul_vec(e->r, e->sun, si);
+        st = nadir_atmos_hp_density_itrs(ri, si, c->p->cfg.hp_exponent, &c->p->cfg.atmos,
+                                         &e->rho);
+        if (st == NADIR_LIMITED) {
+            c->flags |= NADIR_FLAG_ATMOS_FLUX_CLAMP;
+            e->have_rho = 1;
+        } else if (st == NADIR_OK) {
+            e->have_rho = 1;
+        }
+    }
+    if (bits != 0u) {
+        memcpy(m->env_sun_m[1], e->sun, sizeof e->sun);
+        memcpy(m->env_w_earth, e->w_icrf, sizeof e->w_icrf);
+        if (e->have_rho) {
+            m->env_rho_kg_m3[1] = e->rho;
+            bits |= 2u;
+        }
+    }
+    m->env_valid[1] = bits;
+}
+
+/* Start the history at the node (t0, r0, v0): accelerations at -8h .. 0
+ * by integrating backwards, then the sums from the corrector formulas at
+ * the start point:
  *   s1_0 = v_0 / h - sum wv f,   S2_0 = r_0 / h^2 - sum wp f + s1_0. */
 NADIR_NOINLINE static void gj_start(fctx_t *c, nadir_orbit_mem_t *m, const double r0[3],
-                                    const double v0[3], double h, double wmax)
+                                    const double v0[3], int64_t h_ns, double wmax)
 {
-    double y[6], sub;
+    double y[6], sub, h = (double)h_ns / (double)NS_PER_S;
     uint32_t k, j, nsub;
     double want = ceil(wmax * h / START_ANGLE_RAD);
+    env_t e;
     nsub = (want < 1.0) ? 1u : (want > (double)NADIR_MAX_SUBSTEPS
                                     ? (uint32_t)NADIR_MAX_SUBSTEPS : (uint32_t)want);
     sub = h / (double)nsub;
     memcpy(y, r0, 3 * sizeof(double));
     memcpy(y + 3, v0, 3 * sizeof(double));
-    accel_at(c, 0.0, r0, v0, m->f[NH - 1]);
+    env_at(c, 0.0, &e);
+    e.have_rho = 0;
+    accel(c, &e, r0, v0, m->f[NH - 1]);
+    m->env_valid[1] = 0u;
+    keep_node_env(c, m, &e, r0);
+    m->env_valid[0] = 0u;
     for (k = 1; k < NH; k++) {                    /* bound: NH */
         for (j = 0; j < nsub; j++) {              /* bound: NADIR_MAX_SUBSTEPS */
             dopri_step(c, -((double)(k - 1) * h + (double)j * sub), y, -sub);
@@ -575,19 +626,23 @@ NADIR_NOINLINE static void gj_start(fctx_t *c, nadir_orbit_mem_t *m, const doubl
     m->s2c[0] = m->s2c[1] = m->s2c[2] = 0.0;
     kahan_add(m->s2, m->s2c, m->s1);
     m->h_s = h;
+    m->h_ns = h_ns;
+    m->t_ns = c->t0.tt_ns;
+    memcpy(m->r_m, r0, sizeof m->r_m);
+    memcpy(m->v_m_s, v0, sizeof m->v_m_s);
 }
 
-/* One step from offset off to off + h: predict, evaluate, correct,
+/* One step from the newest node to the next: predict, evaluate, correct,
  * evaluate.  The second evaluation recomputes only the central term at the
  * corrected position and keeps the perturbations (non-spherical gravity,
  * drag, radiation, third bodies) of the first: the two positions differ by
  * the corrector's change, ~1e-6 m in LEO at 60 s steps, which moves the
- * perturbations by |grad a_pert| * 1e-6 m ~ 1e-14 m/s^2.  The environment of
- * the new point is kept in mem for the next step's attitude torques. */
-NADIR_NOINLINE static void gj_step(fctx_t *c, nadir_orbit_mem_t *m, double off,
-                                   double r[3], double v[3])
+ * perturbations by |grad a_pert| * 1e-6 m ~ 1e-14 m/s^2.  The node before
+ * becomes the older end of the interpolation interval. */
+NADIR_NOINLINE static void gj_step(fctx_t *c, nadir_orbit_mem_t *m)
 {
-    double h = m->h_s, tmp[3], fp[3], s1[3], s1c[3], pert[3], cen[3];
+    double h = m->h_s, tmp[3], fp[3], s1[3], s1c[3], pert[3], cen[3], r[3], v[3];
+    double off = (double)(m->t_ns + m->h_ns - c->t0.tt_ns) / (double)NS_PER_S;
     env_t e;
     int i;
     /* P: predict from the sums at n and f_{n-8..n} */
@@ -598,11 +653,16 @@ NADIR_NOINLINE static void gj_step(fctx_t *c, nadir_orbit_mem_t *m, double off,
     nadir_vec3_axpy(m->s1, 1.0, tmp, v);
     nadir_vec3_scale(v, h, v);
     /* E: everything at the predicted point */
-    env_at(c, off + h, &e);
+    env_at(c, off, &e);
     e.have_rho = 0;
     accel(c, &e, r, v, fp);
     central(c->p, r, cen);
     nadir_vec3_axpy(fp, -1.0, cen, pert);
+    /* the newest node becomes the older end of the interval */
+    m->tp_ns = m->t_ns;
+    memcpy(m->rp_m, m->r_m, sizeof m->rp_m);
+    memcpy(m->vp_m_s, m->v_m_s, sizeof m->vp_m_s);
+    memcpy(m->ap_m_s2, m->f[NH - 1], sizeof m->ap_m_s2);
     for (i = 0; i < NH - 1; i++) {                /* bound: NH */
         memcpy(m->f[i], m->f[i + 1], sizeof m->f[i]);
     }
@@ -622,29 +682,91 @@ NADIR_NOINLINE static void gj_step(fctx_t *c, nadir_orbit_mem_t *m, double off,
     nadir_vec3_axpy(cen, 1.0, pert, m->f[NH - 1]);
     kahan_add(m->s1, m->s1c, m->f[NH - 1]);
     kahan_add(m->s2, m->s2c, m->s1);
-    m->env_valid = c->need_sun && c->need_itrs ? 1u : 0u;
-    if (m->env_valid && !e.have_rho && (c->p->cfg.torques & NADIR_TORQUE_AERO) != 0) {
-        double ri[3], si[3];
-        nadir_status_t st;
-        nadir_mat3_mul_vec(e.r, r, ri);
-        nadir_mat3_mul_vec(e.r, e.sun, si);
-        st = nadir_atmos_hp_density_itrs(ri, si, c->p->cfg.hp_exponent, &c->p->cfg.atmos,
-                                         &e.rho);
-        if (st == NADIR_LIMITED) {
-            c->flags |= NADIR_FLAG_ATMOS_FLUX_CLAMP;
-            e.have_rho = 1;
-        } else if (st == NADIR_OK) {
-            e.have_rho = 1;
-        }
+    m->t_ns += m->h_ns;
+    memcpy(m->r_m, r, sizeof r);
+    memcpy(m->v_m_s, v, sizeof v);
+    keep_node_env(c, m, &e, r);
+}
+
+/* Position, velocity and acceleration at t_ns in [tp_ns, t_ns] of the
+ * newest interval: the quintic Hermite polynomial through both nodes'
+ * position, velocity and acceleration.  Its error is h^6 |r^(6)| / 46080
+ * at most (r^(6) ~ n^6 r on a near-circular orbit of mean motion n):
+ * 1e-8 m for a LEO at the default 17 s nodes; the velocity and the
+ * acceleration come from its derivatives. */
+static void interp_node(const nadir_orbit_mem_t *m, int64_t t_ns, double r[3],
+                        double v[3], double a[3])
+{
+    double h = m->h_s, s, s2, s3, s4, s5, b[6], d[6], dd[6];
+    int i;
+    if (t_ns == m->t_ns) {
+        memcpy(r, m->r_m, 3 * sizeof(double));
+        memcpy(v, m->v_m_s, 3 * sizeof(double));
+        memcpy(a, m->f[NH - 1], 3 * sizeof(double));
+        return;
     }
-    if (m->env_valid) {
-        memcpy(m->env_sun_m, e.sun, sizeof e.sun);
-        memcpy(m->env_w_earth, e.w_icrf, sizeof e.w_icrf);
-        if (e.have_rho) {
-            m->env_rho_kg_m3 = e.rho;
-            m->env_valid |= 2u;
-        }
+    s = (double)(t_ns - m->tp_ns) / (double)m->h_ns;
+    s2 = s * s;
+    s3 = s2 * s;
+    s4 = s3 * s;
+    s5 = s4 * s;
+    /* basis for y0, h y0', h^2 y0'', y1, h y1', h^2 y1'' */
+    b[0] = 1.0 - 10.0 * s3 + 15.0 * s4 - 6.0 * s5;
+    b[1] = s - 6.0 * s3 + 8.0 * s4 - 3.0 * s5;
+    b[2] = 0.5 * (s2 - 3.0 * s3 + 3.0 * s4 - s5);
+    b[3] = 10.0 * s3 - 15.0 * s4 + 6.0 * s5;
+    b[4] = -4.0 * s3 + 7.0 * s4 - 3.0 * s5;
+    b[5] = 0.5 * (s3 - 2.0 * s4 + s5);
+    d[0] = -30.0 * s2 + 60.0 * s3 - 30.0 * s4;
+    d[1] = 1.0 - 18.0 * s2 + 32.0 * s3 - 15.0 * s4;
+    d[2] = 0.5 * (2.0 * s - 9.0 * s2 + 12.0 * s3 - 5.0 * s4);
+    d[3] = -d[0];
+    d[4] = -12.0 * s2 + 28.0 * s3 - 15.0 * s4;
+    d[5] = 0.5 * (3.0 * s2 - 8.0 * s3 + 5.0 * s4);
+    dd[0] = -60.0 * s + 180.0 * s2 - 120.0 * s3;
+    dd[1] = -36.0 * s + 96.0 * s2 - 60.0 * s3;
+    dd[2] = 0.5 * (2.0 - 18.0 * s + 36.0 * s2 - 20.0 * s3);
+    dd[3] = -dd[0];
+    dd[4] = -24.0 * s + 84.0 * s2 - 60.0 * s3;
+    dd[5] = 0.5 * (6.0 * s - 24.0 * s2 + 20.0 * s3);
+    for (i = 0; i < 3; i++) {
+        double y0 = m->rp_m[i], y0d = h * m->vp_m_s[i], y0dd = h * h * m->ap_m_s2[i];
+        double y1 = m->r_m[i], y1d = h * m->v_m_s[i], y1dd = h * h * m->f[NH - 1][i];
+        r[i] = b[0] * y0 + b[1] * y0d + b[2] * y0dd + b[3] * y1 + b[4] * y1d + b[5] * y1dd;
+        v[i] = (d[0] * y0 + d[1] * y0d + d[2] * y0dd + d[3] * y1 + d[4] * y1d
+                + d[5] * y1dd) / h;
+        a[i] = (dd[0] * y0 + dd[1] * y0d + dd[2] * y0dd + dd[3] * y1 + dd[4] * y1d
+                + dd[5] * y1dd) / (h * h);
     }
+}
+
+/* The integrator's step for calls of dt_ns from a start with rate wmax:
+ * dt split into n equal steps when it turns more than
+ * NADIR_ORBIT_STEP_ANGLE_RAD, else the largest whole multiple of dt that
+ * turns no more than that (so that every m-th call ends on a node). */
+static int64_t plan_step(double wmax, int64_t dt_ns, int *capped)
+{
+    double dt = (double)dt_ns / (double)NS_PER_S;
+    double want = ceil(wmax * dt / NADIR_ORBIT_STEP_ANGLE_RAD);
+    double mult;
+    int64_t h_ns;
+    if (want > 1.0) {
+        if (want > (double)NADIR_MAX_SUBSTEPS) {
+            *capped = 1;
+            want = (double)NADIR_MAX_SUBSTEPS;
+        }
+        h_ns = (int64_t)ceil((double)dt_ns / want);
+        return (h_ns < 1) ? 1 : h_ns;
+    }
+    mult = (wmax * dt > 0.0) ? floor(NADIR_ORBIT_STEP_ANGLE_RAD / (wmax * dt))
+                             : (double)NADIR_ORBIT_MAX_NODE_CALLS;
+    if (!(mult >= 1.0)) {
+        mult = 1.0;
+    }
+    if (mult > (double)NADIR_ORBIT_MAX_NODE_CALLS) {
+        mult = (double)NADIR_ORBIT_MAX_NODE_CALLS;
+    }
+    return (int64_t)mult * dt_ns;
 }
 
 nadir_status_t nadir_orbit_advance(const nadir_prop_t *p,
@@ -654,9 +776,11 @@ nadir_status_t nadir_orbit_advance(const nadir_prop_t *p,
                                    double a1[3], uint32_t *flags)
 {
     fctx_t c;
-    double r[3], v[3], wmax, want, h;
-    uint32_t n, k;
-    int cont;
+    double r[3], v[3], a[3];
+    nadir_time_t t1;
+    int64_t need = 0;
+    int64_t k;
+    int cont, capped = 0;
     if (p->cfg.gravity == NADIR_GRAVITY_NONE && !p->cfg.srp && !p->cfg.drag
         && p->cfg.third_body == 0) {
         nadir_vec3_axpy(r0, dt, v0, r1);
@@ -665,53 +789,62 @@ nadir_status_t nadir_orbit_advance(const nadir_prop_t *p,
         mem->valid = 0;
         return NADIR_OK;
     }
+    if (nadir_time_add(t0, dt, &t1, NULL) != NADIR_OK || t1.tt_ns <= t0.tt_ns) {
+        return NADIR_EINVAL;
+    }
     setup(&c, p, mem, t0);
     if (c.err != NADIR_OK) {
         return c.err;
     }
-    wmax = max_rate(p->gm_central_m3_s2, r0, v0);
-    if (!isfinite(wmax)) {
-        return NADIR_ERANGE;     /* a state so extreme the rate overflows */
+    cont = mem->valid && mem->force_sig == p->force_sig && mem->out_t_ns == t0.tt_ns
+           && memcmp(mem->out_r_m, r0, sizeof mem->out_r_m) == 0
+           && memcmp(mem->out_v_m_s, v0, sizeof mem->out_v_m_s) == 0;
+    if (cont && t1.tt_ns > mem->t_ns) {
+        /* nodes beyond the newest one that this call needs */
+        int64_t span = t1.tt_ns - mem->t_ns;
+        need = span / mem->h_ns + ((span % mem->h_ns != 0) ? 1 : 0);
+        if (need > (int64_t)NADIR_MAX_SUBSTEPS) {
+            cont = 0;
+        }
     }
-    want = ceil(wmax * dt / NADIR_ORBIT_STEP_ANGLE_RAD);
-    n = (want < 1.0) ? 1u : (want > (double)NADIR_MAX_SUBSTEPS
-                                 ? (uint32_t)NADIR_MAX_SUBSTEPS : (uint32_t)want);
-    if (want > (double)NADIR_MAX_SUBSTEPS) {
-        c.flags |= NADIR_FLAG_SUBSTEP_CAP;
-    }
-    h = dt / (double)n;
-    cont = mem->valid && mem->substeps == n && mem->h_s == h
-           && mem->t_ns == t0.tt_ns && mem->force_sig == p->force_sig
-           && memcmp(mem->r_m, r0, sizeof mem->r_m) == 0
-           && memcmp(mem->v_m_s, v0, sizeof mem->v_m_s) == 0;
     if (!cont) {
-        gj_start(&c, mem, r0, v0, h, wmax);
+        double wmax = max_rate(p->gm_central_m3_s2, r0, v0);
+        int64_t h_ns, span = t1.tt_ns - t0.tt_ns;
+        if (!isfinite(wmax)) {
+            return NADIR_ERANGE;     /* a state so extreme the rate overflows */
+        }
+        h_ns = plan_step(wmax, span, &capped);
+        need = span / h_ns + ((span % h_ns != 0) ? 1 : 0);
+        if (need > (int64_t)NADIR_MAX_SUBSTEPS) {
+            return NADIR_ERANGE;     /* cannot happen: plan_step caps it */
+        }
+        gj_start(&c, mem, r0, v0, h_ns, wmax);
         c.flags |= NADIR_FLAG_ORBIT_START;
+        if (capped) {
+            c.flags |= NADIR_FLAG_SUBSTEP_CAP;
+        }
     }
-    for (k = 0; k < n && c.err == NADIR_OK; k++) {   /* bound: NADIR_MAX_SUBSTEPS */
-        gj_step(&c, mem, (double)k * h, r, v);
+    for (k = 0; k < need && c.err == NADIR_OK; k++) {   /* bound: NADIR_MAX_SUBSTEPS */
+        gj_step(&c, mem);
     }
     if (c.err != NADIR_OK) {
         mem->valid = 0;
         return c.err;
     }
-    if (!nadir_body_finite(r, 3) || !nadir_body_finite(v, 3)) {
+    interp_node(mem, t1.tt_ns, r, v, a);
+    if (!nadir_body_finite(r, 3) || !nadir_body_finite(v, 3) || !nadir_body_finite(a, 3)) {
         mem->valid = 0;
         return NADIR_ERANGE;
     }
     mem->valid = 1;
-    mem->substeps = n;
+    mem->substeps = (uint32_t)need;
     mem->force_sig = p->force_sig;
-    {
-        nadir_time_t t1;
-        (void)nadir_time_add(t0, dt, &t1, NULL);
-        mem->t_ns = t1.tt_ns;
-    }
-    memcpy(mem->r_m, r, sizeof r);
-    memcpy(mem->v_m_s, v, sizeof v);
+    mem->out_t_ns = t1.tt_ns;
+    memcpy(mem->out_r_m, r, sizeof r);
+    memcpy(mem->out_v_m_s, v, sizeof v);
     memcpy(r1, r, sizeof r);
     memcpy(v1, v, sizeof v);
-    memcpy(a1, mem->f[NH - 1], 3 * sizeof(double));
+    memcpy(a1, a, sizeof a);
     if (flags != NULL) {
         *flags |= c.flags;
     }
