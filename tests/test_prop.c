@@ -417,6 +417,79 @@ static void test_control_torque(void)
     CHECK_NEAR(nadir_vec3_norm(wb), 0.0, 0.0);
 }
 
+/* The propagator's torque sums (prop.c, torque only, factors prepared by
+ * nadir_prop_init) against the public force-and-torque functions: the
+ * state's angular acceleration after one step is I^-1 (tau - w x I w) at
+ * the step's end, with tau from nadir_torque_gravity_gradient,
+ * nadir_torque_aero and nadir_torque_srp at the final attitude. */
+static void test_surface_torques_match(void)
+{
+    nadir_sc_t sc = sc_diag(0.2, 0.25, 0.1);
+    nadir_prop_cfg_t cfg;
+    nadir_prop_t p;
+    nadir_state_t s;
+    nadir_env_t env;
+    double q0[4], w0[3] = {0.01, -0.02, 0.005}, axis[3] = {0.3, -0.5, 0.8};
+    double rm[3][3], vb[3], sb[3], rb[3], t[3], tau[3] = {0.0, 0.0, 0.0};
+    double wb[3], hw[3], wxh[3], want[3], in[3][3];
+    size_t n;
+    int i;
+    static const double nrm[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0},
+                                     {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    sc.n_surfaces = 6;
+    for (n = 0; n < 6; n++) {
+        for (i = 0; i < 3; i++) {
+            sc.surfaces[n].normal_body[i] = nrm[n][i];
+            sc.surfaces[n].cp_body_m[i] = 0.05 * nrm[n][i] + 0.01 * (double)(i + 1)
+                                          - 0.004 * (double)n;
+        }
+        sc.surfaces[n].area_m2 = 0.03 + 0.01 * (double)n;
+        sc.surfaces[n].cd = 2.2;
+        sc.surfaces[n].rho_spec = 0.1 + 0.05 * (double)n;
+        sc.surfaces[n].rho_diff = 0.3 - 0.02 * (double)n;
+    }
+    nadir_prop_cfg_default(&cfg);
+    cfg.gravity = NADIR_GRAVITY_POINT;
+    cfg.torques = NADIR_TORQUE_GG | NADIR_TORQUE_AERO | NADIR_TORQUE_SRP;
+    CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
+    nadir_quat_from_axis_angle(axis, 0.9, q0);
+    memset(&env, 0, sizeof env);
+    env.density_kg_m3 = 3e-12;
+    env.v_rel_icrf_m_s[0] = 120.0;
+    env.v_rel_icrf_m_s[1] = 7400.0;
+    env.v_rel_icrf_m_s[2] = -300.0;
+    env.sun_icrf[0] = 0.6;
+    env.sun_icrf[1] = -0.48;
+    env.sun_icrf[2] = 0.64;
+    env.solar_flux_W_m2 = 1361.0;
+    env.sun_fraction = 1.0;
+    (void)nadir_state_init(&s, &p, epoch(), R_LEO, V_LEO, q0, w0, NULL);
+    CHECK_EQ_INT(nadir_prop_step(&p, &s, &env, NULL, 0.1), NADIR_OK);
+    nadir_quat_to_dcm(s.att[NADIR_FRAME_ICRF].q_frame_body, rm);
+    nadir_mat3_mul_vec(rm, env.v_rel_icrf_m_s, vb);
+    nadir_mat3_mul_vec(rm, env.sun_icrf, sb);
+    nadir_mat3_mul_vec(rm, s.pos[NADIR_FRAME_ICRF].r_m, rb);
+    memcpy(in, sc.inertia_kg_m2, sizeof in);
+    CHECK_EQ_INT(nadir_torque_gravity_gradient(p.gm_central_m3_s2, rb, in, t), NADIR_OK);
+    nadir_vec3_axpy(tau, 1.0, t, tau);
+    CHECK_EQ_INT(nadir_torque_aero(&sc, env.density_kg_m3, vb, NULL, t), NADIR_OK);
+    nadir_vec3_axpy(tau, 1.0, t, tau);
+    CHECK_EQ_INT(nadir_torque_srp(&sc, env.solar_flux_W_m2 / NADIR_C_M_S, sb, NULL, t),
+                 NADIR_OK);
+    nadir_vec3_axpy(tau, 1.0, t, tau);
+    (void)nadir_state_w_body(&s, wb);
+    nadir_mat3_mul_vec(in, wb, hw);
+    nadir_vec3_cross(wb, hw, wxh);
+    nadir_vec3_axpy(tau, -1.0, wxh, t);
+    for (i = 0; i < 3; i++) {
+        want[i] = t[i] / sc.inertia_kg_m2[i][i];
+    }
+    nadir_mat3_mul_vec(rm, s.att[NADIR_FRAME_ICRF].wdot_rad_s2, t);
+    for (i = 0; i < 3; i++) {
+        CHECK_REL(t[i], want[i], 1e-12);
+    }
+}
+
 static void test_two_body_orbit(void)
 {
     /* The orbit integrated beside the attitude: a circular LEO returns to
@@ -619,6 +692,7 @@ int main(void)
     test_substep_rule();
     test_wheel_limits();
     test_control_torque();
+    test_surface_torques_match();
     test_two_body_orbit();
     test_errors();
     test_long_run_epoch();

@@ -165,6 +165,10 @@ typedef struct {
     double inertia_rf_inv[3][3];       /**< (I')^-1 */
     double gm_central_m3_s2;       /**< GM of the central term in use */
     uint32_t force_sig;            /**< signature of the orbit force model */
+    /** per surface: cd A, A (1 - rs), 2 A rs, 2 A rd / 3 (torque sums) */
+    double surf_k[NADIR_MAX_SURFACES][4];
+    /** per surface: centre of pressure x normal, m (Body) */
+    double surf_cpxn[NADIR_MAX_SURFACES][3];
 } nadir_prop_t;
 
 /**

@@ -27,8 +27,10 @@ typedef struct {
     const nadir_prop_t *p;
     double r0[3], v0[3], r1[3], v1[3];  /* orbit end points, ICRF */
     double dt;                           /* outer step, s */
-    double v_rel[3], sun[3];             /* ICRF */
-    double density, pressure;
+    double vhat[3], sun[3];              /* unit vectors, ICRF */
+    double q_aero;                       /* 1/2 rho |v_rel|^2, Pa (0: none) */
+    double pressure;                     /* radiation pressure, Pa (0: none) */
+    double gg3mu;                        /* 3 GM for the gravity gradient (0: none) */
     double tau_c[3];                     /* control torque, Body */
     double tau_m[NADIR_MAX_WHEELS];      /* motor torques of the sub-step */
     size_t ny;
@@ -144,6 +146,19 @@ nadir_status_t nadir_prop_init(nadir_prop_t *p, const nadir_sc_t *sc,
     p->gm_central_m3_s2 = (cfg->gravity == NADIR_GRAVITY_FIELD)
                           ? cfg->field.gm_m3_s2 : cfg->gm_m3_s2;
     p->force_sig = nadir_orbit_force_sig(cfg);
+    for (n = 0; n < NADIR_MAX_SURFACES; n++) {
+        double *k = p->surf_k[n];
+        k[0] = k[1] = k[2] = k[3] = 0.0;
+        p->surf_cpxn[n][0] = p->surf_cpxn[n][1] = p->surf_cpxn[n][2] = 0.0;
+        if (n < sc->n_surfaces) {
+            const nadir_surface_t *f = &sc->surfaces[n];
+            k[0] = f->cd * f->area_m2;
+            k[1] = f->area_m2 * (1.0 - f->rho_spec);
+            k[2] = 2.0 * f->area_m2 * f->rho_spec;
+            k[3] = 2.0 * f->area_m2 * f->rho_diff / 3.0;
+            nadir_vec3_cross(f->cp_body_m, f->normal_body, p->surf_cpxn[n]);
+        }
+    }
     for (i = 0; i < 3; i++) {
         for (j = 0; j < 3; j++) {
             p->inertia_rf_kg_m2[i][j] = ip[i][j];
@@ -252,17 +267,43 @@ static double friction(const nadir_wheel_t *w, double omega)
     return w->coulomb_N_m * sgn + w->viscous_N_m_s * omega;
 }
 
+/* R(q) of any non-zero q: the rotation of q / |q|, from the homogeneous
+ * form of nadir_quat_to_dcm (2 / |q|^2 in place of 2), which spares the
+ * normalisation of the Runge-Kutta stages' quaternions. */
+static inline void dcm_of(const double q[4], double rm[3][3])
+{
+    double x = q[0], y = q[1], z = q[2], w = q[3];
+    double k = 2.0 / (x * x + y * y + z * z + w * w);
+    double xx = k * x * x, yy = k * y * y, zz = k * z * z;
+    double xy = k * x * y, xz = k * x * z, yz = k * y * z;
+    double xw = k * x * w, yw = k * y * w, zw = k * z * w;
+    rm[0][0] = 1.0 - (yy + zz);
+    rm[0][1] = xy + zw;
+    rm[0][2] = xz - yw;
+    rm[1][0] = xy - zw;
+    rm[1][1] = 1.0 - (xx + zz);
+    rm[1][2] = yz + xw;
+    rm[2][0] = xz + yw;
+    rm[2][1] = yz - xw;
+    rm[2][2] = 1.0 - (xx + yy);
+}
+
+static inline void cmat_vec(const double m[3][3], const double v[3], double out[3])
+{
+    out[0] = m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2];
+    out[1] = m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2];
+    out[2] = m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2];
+}
+
 /* Body rate from y = (q, H_I, h): w_B = I'^-1 (R(q) H_I - sum h_n a_n);
  * also returns R(q) and H_B = R H_I. */
 static void att_rate(const nadir_prop_t *p, const double y[], double rm[3][3],
                      double hb[3], double wb[3])
 {
     const nadir_sc_t *sc = &p->sc;
-    double qu[4], hr[3], inv[3][3];
+    double hr[3];
     size_t n;
-    int i, j;
-    nadir_quat_normalize(y, qu);
-    nadir_quat_to_dcm(qu, rm);
+    dcm_of(y, rm);
     nadir_mat3_mul_vec(rm, y + 4, hb);
     hr[0] = hb[0];
     hr[1] = hb[1];
@@ -270,48 +311,70 @@ static void att_rate(const nadir_prop_t *p, const double y[], double rm[3][3],
     for (n = 0; n < sc->n_wheels; n++) {          /* bound: NADIR_MAX_WHEELS */
         nadir_vec3_axpy(hr, -y[7 + n], sc->wheels[n].axis_body, hr);
     }
-    for (i = 0; i < 3; i++) {
-        for (j = 0; j < 3; j++) {
-            inv[i][j] = p->inertia_rf_inv[i][j];
-        }
-    }
-    nadir_mat3_mul_vec(inv, hr, wb);
+    cmat_vec(p->inertia_rf_inv, hr, wb);
 }
 
-/* External torque on the body at time tau into the outer step, Body. */
+/* External torque on the body at time tau into the outer step, Body.
+ * The surface sums are the torque-only forms of nadir_torque_aero and
+ * nadir_torque_srp (nadir/body.h): with c_n = n_n . u for a unit direction
+ * u, summed over the surfaces facing it,
+ *   aero: tau = -1/2 rho |v|^2 (sum cd A c_n p_n) x v_hat,
+ *   SRP:  tau = -P [(sum A (1 - rs) c_n p_n) x s
+ *                   + sum 2 A c_n (rs c_n + rd / 3) (p_n x n_n)],
+ * p_n the centre of pressure; the constant factors per surface are
+ * prepared by nadir_prop_init (nadir_prop_t.surf_*). */
 static void ext_torque(const ctx_t *c, double tau, double rm[3][3],
                        double tau_ext[3])
 {
     const nadir_prop_t *p = c->p;
     const nadir_sc_t *sc = &p->sc;
-    uint32_t tq = p->cfg.torques;
-    double t[3], f[3], vb[3];
-    tau_ext[0] = tau_ext[1] = tau_ext[2] = 0.0;
-    if ((tq & NADIR_TORQUE_GG) != 0) {
-        double r[3], in[3][3];
-        int i, j;
-        for (i = 0; i < 3; i++) {
-            for (j = 0; j < 3; j++) {
-                in[i][j] = sc->inertia_kg_m2[i][j];
-            }
-        }
+    double t[3];
+    tau_ext[0] = c->tau_c[0];
+    tau_ext[1] = c->tau_c[1];
+    tau_ext[2] = c->tau_c[2];
+    if (c->gg3mu > 0.0) {
+        /* tau_G = 3 mu / r^5 (r x I r)  (Hughes 1986, eq. 8.2.7) */
+        double r[3], rb[3], ir[3], r2, k;
         orbit_interp(c, tau, r);
-        nadir_mat3_mul_vec(rm, r, vb);
-        nadir_body_gg_unchecked(p->gm_central_m3_s2, vb, in, t);
-        nadir_vec3_axpy(tau_ext, 1.0, t, tau_ext);
+        nadir_mat3_mul_vec(rm, r, rb);
+        cmat_vec(sc->inertia_kg_m2, rb, ir);
+        r2 = nadir_vec3_dot(rb, rb);
+        k = c->gg3mu / (r2 * r2 * sqrt(r2));
+        nadir_vec3_cross(rb, ir, t);
+        nadir_vec3_axpy(tau_ext, k, t, tau_ext);
     }
-    if ((tq & NADIR_TORQUE_AERO) != 0) {
-        nadir_mat3_mul_vec(rm, c->v_rel, vb);
-        nadir_body_aero_unchecked(sc, c->density, vb, f, t);
-        nadir_vec3_axpy(tau_ext, 1.0, t, tau_ext);
-    }
-    if ((tq & NADIR_TORQUE_SRP) != 0) {
-        nadir_mat3_mul_vec(rm, c->sun, vb);
-        nadir_body_srp_unchecked(sc, c->pressure, vb, f, t);
-        nadir_vec3_axpy(tau_ext, 1.0, t, tau_ext);
-    }
-    if ((tq & NADIR_TORQUE_CONTROL) != 0) {
-        nadir_vec3_axpy(tau_ext, 1.0, c->tau_c, tau_ext);
+    if (c->q_aero > 0.0 || c->pressure > 0.0) {
+        double vb[3], sb[3], aa[3] = {0.0, 0.0, 0.0}, as[3] = {0.0, 0.0, 0.0};
+        double an[3] = {0.0, 0.0, 0.0};
+        int aero = c->q_aero > 0.0, srp = c->pressure > 0.0;
+        size_t n;
+        if (aero) {
+            nadir_mat3_mul_vec(rm, c->vhat, vb);
+            for (n = 0; n < sc->n_surfaces; n++) {    /* bound: NADIR_MAX_SURFACES */
+                const nadir_surface_t *f = &sc->surfaces[n];
+                double ca = nadir_vec3_dot(f->normal_body, vb);
+                if (ca > 0.0) {
+                    nadir_vec3_axpy(aa, p->surf_k[n][0] * ca, f->cp_body_m, aa);
+                }
+            }
+            nadir_vec3_cross(aa, vb, t);
+            nadir_vec3_axpy(tau_ext, -c->q_aero, t, tau_ext);
+        }
+        if (srp) {
+            nadir_mat3_mul_vec(rm, c->sun, sb);
+            for (n = 0; n < sc->n_surfaces; n++) {    /* bound: NADIR_MAX_SURFACES */
+                const nadir_surface_t *f = &sc->surfaces[n];
+                const double *k = p->surf_k[n];
+                double cs = nadir_vec3_dot(f->normal_body, sb);
+                if (cs > 0.0) {
+                    nadir_vec3_axpy(as, k[1] * cs, f->cp_body_m, as);
+                    nadir_vec3_axpy(an, cs * (k[2] * cs + k[3]), p->surf_cpxn[n], an);
+                }
+            }
+            nadir_vec3_cross(as, sb, t);
+            nadir_vec3_axpy(t, 1.0, an, t);
+            nadir_vec3_axpy(tau_ext, -c->pressure, t, tau_ext);
+        }
     }
 }
 
@@ -329,20 +392,15 @@ static void ext_torque(const ctx_t *c, double tau, double rm[3][3],
 static void att_rhs(const ctx_t *c, double tau, const double y[], double dy[])
 {
     const nadir_sc_t *sc = &c->p->sc;
-    double qw[4], qd[4], tau_ext[3], rm[3][3], hb[3], wb[3];
+    double tau_ext[3], rm[3][3], hb[3], wb[3];
     size_t n;
 
     att_rate(c->p, y, rm, hb, wb);
     /* q_dot = 1/2 q (x) [w_B, 0]  (CONVENTIONS.md, seed §0.2) */
-    qw[0] = wb[0];
-    qw[1] = wb[1];
-    qw[2] = wb[2];
-    qw[3] = 0.0;
-    nadir_quat_mul(y, qw, qd);
-    dy[0] = 0.5 * qd[0];
-    dy[1] = 0.5 * qd[1];
-    dy[2] = 0.5 * qd[2];
-    dy[3] = 0.5 * qd[3];
+    dy[0] = 0.5 * (y[3] * wb[0] + y[1] * wb[2] - y[2] * wb[1]);
+    dy[1] = 0.5 * (y[3] * wb[1] + y[2] * wb[0] - y[0] * wb[2]);
+    dy[2] = 0.5 * (y[3] * wb[2] + y[0] * wb[1] - y[1] * wb[0]);
+    dy[3] = -0.5 * (y[0] * wb[0] + y[1] * wb[1] + y[2] * wb[2]);
     ext_torque(c, tau, rm, tau_ext);
     nadir_mat3_tmul_vec(rm, tau_ext, dy + 4);
     for (n = 0; n < sc->n_wheels; n++) {          /* bound: NADIR_MAX_WHEELS */
@@ -358,9 +416,8 @@ static void att_accel(const ctx_t *c, double tau, const double y[],
                       double wb[3], double wdot[3])
 {
     const nadir_sc_t *sc = &c->p->sc;
-    double rm[3][3], hb[3], rhs[3], wxh[3], inv[3][3];
+    double rm[3][3], hb[3], rhs[3], wxh[3];
     size_t n;
-    int i, j;
     att_rate(c->p, y, rm, hb, wb);
     ext_torque(c, tau, rm, rhs);
     for (n = 0; n < sc->n_wheels; n++) {          /* bound: NADIR_MAX_WHEELS */
@@ -370,45 +427,40 @@ static void att_accel(const ctx_t *c, double tau, const double y[],
     }
     nadir_vec3_cross(wb, hb, wxh);
     nadir_vec3_axpy(rhs, -1.0, wxh, rhs);
-    for (i = 0; i < 3; i++) {
-        for (j = 0; j < 3; j++) {
-            inv[i][j] = c->p->inertia_rf_inv[i][j];
-        }
-    }
-    nadir_mat3_mul_vec(inv, rhs, wdot);
+    cmat_vec(c->p->inertia_rf_inv, rhs, wdot);
 }
 
 NADIR_NOINLINE static void att_substep(const ctx_t *c, double tau0, double y[],
                                       double h)
 {
-    double k[DOPRI_STAGES][NY], yt[NY], qn[4];
-    size_t i;
+    double k[DOPRI_STAGES][NY], yt[NY];
+    size_t i, ny = c->ny;
     int s, j;
     for (s = 0; s < DOPRI_STAGES; s++) {
-        for (i = 0; i < c->ny; i++) {             /* bound: NY */
+        for (i = 0; i < ny; i++) {                /* bound: NY */
             yt[i] = y[i];
-            for (j = 0; j < s; j++) {
-                yt[i] += h * dp_a[s][j] * k[j][i];
+        }
+        for (j = 0; j < s; j++) {
+            double a = h * dp_a[s][j];
+            for (i = 0; i < ny; i++) {            /* bound: NY */
+                yt[i] += a * k[j][i];
             }
         }
         att_rhs(c, tau0 + dp_c[s] * h, yt, k[s]);
     }
-    for (i = 0; i < c->ny; i++) {                 /* bound: NY */
-        for (s = 0; s < DOPRI_STAGES; s++) {
-            y[i] += h * dp_b[s] * k[s][i];
+    for (s = 0; s < DOPRI_STAGES; s++) {
+        double b = h * dp_b[s];
+        for (i = 0; i < ny; i++) {                /* bound: NY */
+            y[i] += b * k[s][i];
         }
     }
     /* Project back onto unit quaternions; keep the sign continuous. */
     {
-        double nq = nadir_quat_norm(y);
-        qn[0] = y[0] / nq;
-        qn[1] = y[1] / nq;
-        qn[2] = y[2] / nq;
-        qn[3] = y[3] / nq;
-        y[0] = qn[0];
-        y[1] = qn[1];
-        y[2] = qn[2];
-        y[3] = qn[3];
+        double nq = 1.0 / nadir_quat_norm(y);
+        y[0] *= nq;
+        y[1] *= nq;
+        y[2] *= nq;
+        y[3] *= nq;
     }
 }
 
@@ -539,16 +591,28 @@ NADIR_NOINLINE static void attitude_step(const nadir_prop_t *p, nadir_state_t *s
     c.p = p;
     c.dt = dt;
     c.ny = 7 + nw;
-    c.density = ev->density;
-    c.pressure = ev->pressure;
+    c.q_aero = 0.0;
+    c.pressure = 0.0;
+    c.gg3mu = ((p->cfg.torques & NADIR_TORQUE_GG) != 0) ? 3.0 * p->gm_central_m3_s2 : 0.0;
     for (i = 0; i < 3; i++) {
         c.r0[i] = s->pos[NADIR_FRAME_ICRF].r_m[i];
         c.v0[i] = s->pos[NADIR_FRAME_ICRF].v_m_s[i];
         c.r1[i] = r1[i];
         c.v1[i] = v1[i];
-        c.tau_c[i] = (cmd != NULL) ? cmd->torque_body_N_m[i] : 0.0;
-        c.v_rel[i] = ev->v_rel[i];
+        c.tau_c[i] = (cmd != NULL && (p->cfg.torques & NADIR_TORQUE_CONTROL) != 0)
+                     ? cmd->torque_body_N_m[i] : 0.0;
+        c.vhat[i] = 0.0;
         c.sun[i] = ev->sun[i];
+    }
+    if ((p->cfg.torques & NADIR_TORQUE_AERO) != 0) {
+        double speed = nadir_vec3_norm(ev->v_rel);
+        if (speed > 0.0 && ev->density > 0.0) {
+            c.q_aero = 0.5 * ev->density * speed * speed;
+            nadir_vec3_scale(ev->v_rel, 1.0 / speed, c.vhat);
+        }
+    }
+    if ((p->cfg.torques & NADIR_TORQUE_SRP) != 0 && ev->pressure > 0.0) {
+        c.pressure = ev->pressure;
     }
     nadir_quat_normalize(s->att[NADIR_FRAME_ICRF].q_frame_body, q0);
     nadir_quat_to_body(q0, s->att[NADIR_FRAME_ICRF].w_rad_s, wb);
