@@ -11,15 +11,18 @@
  * same state timed as one batch, for the mean without the timer.  Printed
  * per configuration: mean (batch), median, 99th and 99.99th percentile and
  * maximum of the single-step times, and the kind of step that was slowest
- * ("start": the orbit integrator's start-up, "refresh": a step that moved
- * the hourly Earth-orientation or Sun/Moon cache, "plain": any other, where
- * the excess is the machine's, not the step's).
+ * ("start": a step that started the orbit integrator, which none should:
+ * nadir_prop_start does it before the loop, and is timed and counted on
+ * its own; "refresh": a step that moved the hourly Earth-orientation or Sun/Moon cache, "node": a step that took
+ * an orbit-integrator step, "prepare": a step that computed a part of the
+ * next cache grid point, "plain": any other, where the excess is the
+ * machine's, not the step's).
  *
  * --ir, run under valgrind --tool=callgrind --collect-atstart=no: the
  * instructions of single steps, exactly.  Collection is switched on for one
  * step at a time; after the first step, the steps 1000..1100 and every
- * refresh step of a window of N steps (36 000 by default, one hour) the
- * counts are dumped with the label "cfg=NAME step=K kind=KIND";
+ * step of a window of N steps (36 000 by default, one hour) that is not
+ * "plain" the counts are dumped with the label "cfg=NAME step=K kind=KIND";
  * tools/bench-report.py reads the dumps.
  *
  * Every step must return NADIR_OK or NADIR_LIMITED; a limit reached is
@@ -141,6 +144,13 @@ static const char *kind_of(const nadir_state_t *before, const nadir_state_t *aft
         || before->orbit.e_valid != after->orbit.e_valid) {
         return "refresh";
     }
+    if (after->orbit.valid && after->orbit.substeps > 0) {
+        return "node";
+    }
+    if (before->orbit.pre_part != after->orbit.pre_part
+        || before->orbit.pre_k != after->orbit.pre_k) {
+        return "prepare";
+    }
     return "plain";
 }
 
@@ -168,15 +178,17 @@ static int time_cfg(const bcfg_t *c, long n, int full_stats)
     if (run_init(&r, c) != 0) {
         return -1;
     }
+    t0 = now_ns();
+    if (nadir_prop_start(&r.p, &r.s, DT_S) != NADIR_OK) {
+        fprintf(stderr, "bench: %s: nadir_prop_start failed\n", c->name);
+        return -1;
+    }
+    start_ns = now_ns() - t0;
     for (k = 0; k < WARMUP_STEPS; k++) {
         command(&r, k, &cmd);
-        t0 = now_ns();
         if (step(&r, &cmd) != 0) {
             fprintf(stderr, "bench: %s: step failed in warm-up\n", c->name);
             return -1;
-        }
-        if (k == 0) {
-            start_ns = now_ns() - t0;
         }
     }
     r2 = r;      /* the batch run repeats the same steps */
@@ -260,6 +272,15 @@ static int ir_cfg(const bcfg_t *c, long window)
     if (run_init(&r, c) != 0) {
         return -1;
     }
+    CALLGRIND_TOGGLE_COLLECT;
+    if (nadir_prop_start(&r.p, &r.s, DT_S) != NADIR_OK) {
+        CALLGRIND_TOGGLE_COLLECT;
+        fprintf(stderr, "bench: %s: nadir_prop_start failed\n", c->name);
+        return -1;
+    }
+    CALLGRIND_TOGGLE_COLLECT;
+    snprintf(label, sizeof label, "cfg=%s step=-1 kind=start", c->name);
+    CALLGRIND_DUMP_STATS_AT(label);
     for (k = 0; k < window; k++) {
         const char *kind;
         command(&r, k, &cmd);

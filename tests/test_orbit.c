@@ -262,6 +262,110 @@ static void test_between_nodes(void)
     CHECK(same == nodes);
 }
 
+/* The hourly caches of Earth orientation and Sun/Moon, refreshed from the
+ * grid point prepared a part per call ahead of its use: bit for bit the
+ * values of a direct evaluation, at every refresh of three hours at 10 Hz. */
+static void test_cache_prefetch(void)
+{
+    nadir_sc_t sc = sc_ball();
+    nadir_prop_cfg_t cfg;
+    nadir_prop_t p;
+    nadir_state_t s;
+    double r[3] = {6778137.0, 0, 0}, v[3] = {0, 5422.6, 5422.6}, q[4] = {0, 0, 0, 1};
+    double w[3] = {0, 0, 0};
+    long k, refreshes = 0, same = 0, prepared = 0;
+    int64_t last_k;
+    nadir_prop_cfg_default(&cfg);
+    cfg.gravity = NADIR_GRAVITY_J2;
+    cfg.third_body = NADIR_THIRD_SUN | NADIR_THIRD_MOON;
+    CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
+    CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), r, v, q, w, NULL), NADIR_OK);
+    CHECK(nadir_prop_step(&p, &s, NULL, NULL, 0.1) >= 0);
+    last_k = s.orbit.q_k;
+    for (k = 0; k < 3L * 36000L; k++) {
+        if (nadir_prop_step(&p, &s, NULL, NULL, 0.1) < 0) {
+            CHECK(0);
+            return;
+        }
+        if (s.orbit.q_k != last_k) {
+            nadir_time_t g;
+            double j1, j2, qd[3][3], sun[6], moon[6];
+            refreshes++;
+            prepared += s.orbit.pre_k == s.orbit.q_k + 1 && s.orbit.pre_part > 0;
+            g.tt_ns = (s.orbit.q_k + 1) * (int64_t)NADIR_ORBIT_CACHE_GRID_S * INT64_C(1000000000);
+            nadir_time_tt_jd(g, &j1, &j2);
+            CHECK_EQ_INT(nadir_earth_icrf_to_cirs(j1, j2, 0.0, 0.0, qd), NADIR_OK);
+            CHECK_EQ_INT(nadir_ephem_sun_moon(j1, j2, sun, sun + 3, moon, moon + 3), NADIR_OK);
+            same += memcmp(qd, s.orbit.q1, sizeof qd) == 0
+                    && memcmp(sun, s.orbit.sun1, sizeof sun) == 0
+                    && memcmp(moon, s.orbit.moon1, sizeof moon) == 0
+                    && s.orbit.e_k == s.orbit.q_k;
+            last_k = s.orbit.q_k;
+        }
+    }
+    printf("hourly caches over 3 h at 10 Hz: %ld refreshes, %ld from the prepared grid point,"
+           " %ld equal to a direct evaluation to the bit\n", refreshes, prepared, same);
+    CHECK(refreshes == 3);
+    CHECK(prepared == refreshes);
+    CHECK(same == refreshes);
+}
+
+/* nadir_prop_start before the loop: the first step starts nothing, and
+ * the steps are bit for bit those of a loop that started on its first
+ * step; its errors change nothing. */
+static void test_prop_start(void)
+{
+    nadir_sc_t sc = sc_ball();
+    nadir_prop_cfg_t cfg;
+    nadir_prop_t p;
+    nadir_state_t a, b, keep;
+    double r[3] = {6778137.0, 0, 0}, v[3] = {0, 5422.6, 5422.6}, q[4] = {0, 0, 0, 1};
+    double w[3] = {0, 0, 0};
+    long k, same = 0, starts = 0;
+    nadir_prop_cfg_default(&cfg);
+    cfg.gravity = NADIR_GRAVITY_FIELD;
+    cfg.degree = 8;
+    cfg.third_body = NADIR_THIRD_SUN | NADIR_THIRD_MOON;
+    CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
+    CHECK_EQ_INT(nadir_state_init(&a, &p, epoch(), r, v, q, w, NULL), NADIR_OK);
+    b = a;
+    CHECK_EQ_INT(nadir_prop_start(&p, &b, 0.1), NADIR_OK);
+    CHECK(memcmp(&a, &b, offsetof(nadir_state_t, orbit)) == 0);
+    for (k = 0; k < 5000; k++) {
+        if (nadir_prop_step(&p, &a, NULL, NULL, 0.1) < 0
+            || nadir_prop_step(&p, &b, NULL, NULL, 0.1) < 0) {
+            CHECK(0);
+            return;
+        }
+        starts += (b.flags & NADIR_FLAG_ORBIT_START) != 0;
+        same += memcmp(a.pos[NADIR_FRAME_ICRF].r_m, b.pos[NADIR_FRAME_ICRF].r_m,
+                       3 * sizeof(double)) == 0
+                && memcmp(a.pos[NADIR_FRAME_ICRF].v_m_s, b.pos[NADIR_FRAME_ICRF].v_m_s,
+                          3 * sizeof(double)) == 0;
+    }
+    CHECK(starts == 0);
+    CHECK(same == 5000);
+    /* errors: nothing written but the integrator's memory */
+    keep = b;
+    CHECK_EQ_INT(nadir_prop_start(NULL, &b, 0.1), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_start(&p, NULL, 0.1), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_start(&p, &b, 0.0), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_start(&p, &b, -1.0), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_start(&p, &b, NAN), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_start(&p, &b, 1e-10), NADIR_EINVAL);
+    CHECK(memcmp(&b, &keep, sizeof b) == 0);
+    b.pos[NADIR_FRAME_ICRF].v_m_s[1] = INFINITY;
+    CHECK_EQ_INT(nadir_prop_start(&p, &b, 0.1), NADIR_EINVAL);
+    CHECK(memcmp(&b, &keep, offsetof(nadir_state_t, pos)) == 0);
+    b = keep;
+    /* no orbit forces: nothing to start */
+    cfg.gravity = NADIR_GRAVITY_NONE;
+    cfg.third_body = 0;
+    CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
+    CHECK_EQ_INT(nadir_prop_start(&p, &b, 0.1), NADIR_OK);
+    CHECK(b.orbit.valid == 0);
+}
+
 static void test_restart_and_errors(void)
 {
     nadir_sc_t sc = sc_ball();
@@ -446,6 +550,8 @@ int main(void)
     test_third_body_tidal();
     test_drag_srp();
     test_between_nodes();
+    test_cache_prefetch();
+    test_prop_start();
     test_restart_and_errors();
     return HARNESS_DONE();
 }

@@ -82,6 +82,27 @@ def main():
             ('%d (%s, %.1fx)' % (imax[0], imax[1], imax[0] / imed)) if imax and imed else '-',
             ('%d' % start[0]) if start else '-'))
     print()
+    print('Instructions by kind of step (callgrind, one hour of steps): the median '
+          'plain step, and the largest step of each other kind with its ratio to '
+          'that median ("node": an orbit-integrator step; "prepare": a part of the '
+          'next hourly grid point; "refresh": the hourly caches move; "start": the '
+          'integrator\'s start-up).')
+    print()
+    kinds = ('node', 'prepare', 'refresh', 'start')
+    print('| configuration | plain (median) | %s |' % ' | '.join(kinds))
+    print('|---|---:|%s' % ('---:|' * len(kinds)))
+    for r in rows:
+        cg = ir.get(r['cfg'], [])
+        plain = [s for k, _, s in cg if k == 'plain']
+        if not plain:
+            continue
+        imed = statistics.median(plain)
+        cells = []
+        for kd in kinds:
+            v = [s for k, _, s in cg if k == kd]
+            cells.append('%d (%.1fx)' % (max(v), max(v) / imed) if v else '-')
+        print('| %s | %d | %s |' % (NAMES.get(r['cfg'], r['cfg']), imed, ' | '.join(cells)))
+    print()
     print('Steps that refresh the hourly caches (Earth orientation, Sun and Moon), '
           'timed: the largest of each configuration.')
     print()

@@ -279,6 +279,25 @@ nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
                                double dt_s);
 
 /**
+ * Start the orbit integrator for steps of dt_s from the state as it is:
+ * the start-up of its history (a backward integration over eight of its
+ * steps), the hourly caches and the next grid point of the caches, all of
+ * which the first nadir_prop_step would otherwise do.  Call it before a
+ * loop whose every step must take about the same time: a step after it
+ * costs what any other step costs.  Optional: without it the first step
+ * starts the integrator (NADIR_FLAG_ORBIT_START).
+ *
+ * Given:   p     prepared propagator
+ *          s     state; its epoch and ICRF position/velocity are read
+ *          dt_s  the step the loop will use, s, > 0
+ * Returned: s    s->orbit only (the physical state is not written)
+ * Returns: NADIR_OK (also when the configuration has no orbit forces:
+ *          nothing to start); NADIR_EINVAL and NADIR_ERANGE as
+ *          nadir_prop_step, and then s->orbit is marked for a restart.
+ */
+nadir_status_t nadir_prop_start(const nadir_prop_t *p, nadir_state_t *s, double dt_s);
+
+/**
  * Body rate relative to ICRF in Body axes, from a state's ICRF attitude.
  * Returns: NADIR_OK; NADIR_EINVAL (NULL).
  */

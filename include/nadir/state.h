@@ -98,6 +98,7 @@ typedef struct {
     /* the next grid point, computed a part per call ahead of its use */
     int64_t pre_k;                 /**< grid index being prepared */
     uint32_t pre_part;             /**< parts done (0: not started) */
+    uint32_t pre_what;             /**< 1 Q, 2 Sun and Moon, 4 Moon kept */
     double pre_q[3][3];            /**< ICRF->CIRS at pre_k */
     double pre_sun[6], pre_moon[6];/**< Sun and Moon at pre_k */
     double pre_work[NADIR_ORBIT_PRE_WORK]; /**< partial sums of the series */

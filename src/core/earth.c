@@ -14,6 +14,7 @@
 
 #include "nadir/vecmath.h"
 #include "earth_nut.h"
+#include "series_impl.h"
 
 #define TWO_PI 6.28318530717958647693
 /** Arcseconds to radians. */
@@ -162,78 +163,74 @@ static void term_phase(const int8_t *n, const uint8_t *arg, int count,
 }
 
 /*
- * Truncated IAU 2000A nutation with the IAU 2006 adjustments, rad.
- * Sums from the smallest term to the largest to limit rounding.
+ * The series terms of X, Y, s in one order: the luni-solar nutation terms
+ * from the smallest to the largest, then the planetary ones, then those of
+ * s + XY/2 (the order limits rounding).  Term k of NADIR_XYS_TERMS adds to
+ * acc = (dpsi, deps in 0.1 uas, w[0..4] of s + XY/2 in 0.01 uas);
+ * nadir_earth_xys_part adds the terms k0..k1-1, so that a caller can spread
+ * one evaluation over several calls with the same result to the bit.
  */
-static void nutation(double t, const double pc[FA_POW_SIZE],
-                     const double ps[FA_POW_SIZE], double *dpsi,
-                     double *deps)
-{
-    double dp = 0.0;
-    double de = 0.0;
-    double fj2 = NUT_J2_RATE_PER_CY * t;
-    int i;
+#if NUT_LS_TERMS + NUT_PL_TERMS + S_TERMS != NADIR_XYS_TERMS
+#error "NADIR_XYS_TERMS (series_impl.h) does not match earth_nut.h"
+#endif
 
-    for (i = NUT_LS_TERMS - 1; i >= 0; i--) {
-        const struct nut_ls_term *p = &NUT_LS[i];
-        double sa;
-        double ca;
-        term_phase(p->n, LS_ARG_INDEX, 5, pc, ps, &ca, &sa);
-        dp += ((double)p->sp + (double)p->spt * t) * sa + (double)p->cp * ca;
-        de += ((double)p->ce + (double)p->cet * t) * ca + (double)p->se * sa;
-    }
-    for (i = NUT_PL_TERMS - 1; i >= 0; i--) {
-        const struct nut_pl_term *p = &NUT_PL[i];
-        double sa;
-        double ca;
-        term_phase(p->n, PL_ARG_INDEX, 13, pc, ps, &ca, &sa);
-        dp += (double)p->sp * sa + (double)p->cp * ca;
-        de += (double)p->se * sa + (double)p->ce * ca;
-    }
-    dp *= NUT_UNIT_RAD;
-    de *= NUT_UNIT_RAD;
-    /* Wallace & Capitaine 2006 eq. 5. */
-    *dpsi = dp + dp * (NUT_PSI_SCALE + fj2);
-    *deps = de + de * fj2;
-}
-
-/* s + XY/2, rad (IERS 2010 Table 5.2d, truncated). */
-static double s_plus_xy2(double t, const double pc[FA_POW_SIZE],
-                         const double ps[FA_POW_SIZE])
-{
-    double w[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
-    double poly = 0.0;
-    int i;
-
-    for (i = S_TERMS - 1; i >= 0; i--) {
-        const struct s_term *p = &S_SERIES[i];
-        double sa;
-        double ca;
-        term_phase(p->n, LS_ARG_INDEX, 5, pc, ps, &ca, &sa);
-        w[p->k] += (double)p->sc * sa + (double)p->cc * ca;
-    }
-    for (i = 5; i >= 0; i--) {
-        poly = poly * t + S_POLY_UAS[i];
-    }
-    return poly * (AS2R * 1e-6) +
-           (w[0] + t * (w[1] + t * (w[2] + t * (w[3] + t * w[4])))) *
-               S_UNIT_RAD;
-}
-
-/*
- * Model X, Y (no dX, dY) and s at t.  X, Y are the first two elements of
- * the third row of the bias-precession-nutation matrix in the Fukushima-
- * Williams form NPB = R1(-(eps_A + deps)) R3(-(psi_b + dpsi)) R1(phi_b)
- * R3(gamma_b) (IERS 2010 sect. 5.6.4; P03 angles of Hilton et al. 2006):
- * with e = eps_A + deps, p = psi_b + dpsi,
- *   u = sin e sin p,  v = sin e cos p cos phi_b - cos e sin phi_b,
- *   X = u cos gamma_b - v sin gamma_b,  Y = u sin gamma_b + v cos gamma_b.
- */
-static void model_xys(double t, double *x, double *y, double *s)
+void nadir_earth_xys_part(double t, int k0, int k1, double acc[NADIR_XYS_ACC])
 {
     double fa[N_FUND];
     double pc[FA_POW_SIZE];
     double ps[FA_POW_SIZE];
+    int k;
+
+    if (k0 < 0) {
+        k0 = 0;
+    }
+    if (k1 > NADIR_XYS_TERMS) {
+        k1 = NADIR_XYS_TERMS;
+    }
+    if (k0 >= k1) {
+        return;
+    }
+    fundamental_args(t, fa);
+    arg_powers(fa, pc, ps);
+    for (k = k0; k < k1; k++) {                   /* bound: NADIR_XYS_TERMS */
+        double sa;
+        double ca;
+        if (k < NUT_LS_TERMS) {
+            const struct nut_ls_term *p = &NUT_LS[NUT_LS_TERMS - 1 - k];
+            term_phase(p->n, LS_ARG_INDEX, 5, pc, ps, &ca, &sa);
+            acc[0] += ((double)p->sp + (double)p->spt * t) * sa + (double)p->cp * ca;
+            acc[1] += ((double)p->ce + (double)p->cet * t) * ca + (double)p->se * sa;
+        } else if (k < NUT_LS_TERMS + NUT_PL_TERMS) {
+            const struct nut_pl_term *p =
+                &NUT_PL[NUT_LS_TERMS + NUT_PL_TERMS - 1 - k];
+            term_phase(p->n, PL_ARG_INDEX, 13, pc, ps, &ca, &sa);
+            acc[0] += (double)p->sp * sa + (double)p->cp * ca;
+            acc[1] += (double)p->se * sa + (double)p->ce * ca;
+        } else {
+            const struct s_term *p = &S_SERIES[NADIR_XYS_TERMS - 1 - k];
+            term_phase(p->n, LS_ARG_INDEX, 5, pc, ps, &ca, &sa);
+            acc[2 + p->k] += (double)p->sc * sa + (double)p->cc * ca;
+        }
+    }
+}
+
+/*
+ * Model X, Y (no dX, dY) and s at t from the summed series.  X, Y are the
+ * first two elements of the third row of the bias-precession-nutation
+ * matrix in the Fukushima-Williams form NPB = R1(-(eps_A + deps))
+ * R3(-(psi_b + dpsi)) R1(phi_b) R3(gamma_b) (IERS 2010 sect. 5.6.4; P03
+ * angles of Hilton et al. 2006): with e = eps_A + deps, p = psi_b + dpsi,
+ *   u = sin e sin p,  v = sin e cos p cos phi_b - cos e sin phi_b,
+ *   X = u cos gamma_b - v sin gamma_b,  Y = u sin gamma_b + v cos gamma_b.
+ * The nutation is the truncated IAU 2000A with the IAU 2006 adjustments;
+ * s + XY/2 is IERS 2010 Table 5.2d, truncated.
+ */
+void nadir_earth_xys_finish(double t, const double acc[NADIR_XYS_ACC], double *x,
+                            double *y, double *s)
+{
+    double fj2 = NUT_J2_RATE_PER_CY * t;
+    double dp = acc[0] * NUT_UNIT_RAD;
+    double de = acc[1] * NUT_UNIT_RAD;
     double dpsi;
     double deps;
     double gamb;
@@ -244,10 +241,12 @@ static void model_xys(double t, double *x, double *y, double *s)
     double ce;
     double u;
     double v;
+    double poly = 0.0;
+    int i;
 
-    fundamental_args(t, fa);
-    arg_powers(fa, pc, ps);
-    nutation(t, pc, ps, &dpsi, &deps);
+    /* Wallace & Capitaine 2006 eq. 5. */
+    dpsi = dp + dp * (NUT_PSI_SCALE + fj2);
+    deps = de + de * fj2;
 
     /* IAU 2006 (P03) Fukushima-Williams angles, arcsec (Hilton et al.
      * 2006, Celest. Mech. Dyn. Astr. 94, 351; IERS 2010 sect. 5.6.4). */
@@ -280,7 +279,20 @@ static void model_xys(double t, double *x, double *y, double *s)
     v = se * cos(psib + dpsi) * cos(phib) - ce * sin(phib);
     *x = u * cos(gamb) - v * sin(gamb);
     *y = u * sin(gamb) + v * cos(gamb);
-    *s = s_plus_xy2(t, pc, ps) - 0.5 * (*x) * (*y);
+    for (i = 5; i >= 0; i--) {
+        poly = poly * t + S_POLY_UAS[i];
+    }
+    *s = poly * (AS2R * 1e-6) +
+         (acc[2] + t * (acc[3] + t * (acc[4] + t * (acc[5] + t * acc[6])))) *
+             S_UNIT_RAD
+         - 0.5 * (*x) * (*y);
+}
+
+static void model_xys(double t, double *x, double *y, double *s)
+{
+    double acc[NADIR_XYS_ACC] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    nadir_earth_xys_part(t, 0, NADIR_XYS_TERMS, acc);
+    nadir_earth_xys_finish(t, acc, x, y, s);
 }
 
 /* Julian centuries of TT from J2000, keeping the resolution of both parts. */
@@ -315,6 +327,15 @@ static nadir_status_t check_tt(double tt1, double tt2)
         return NADIR_ERANGE;
     }
     return NADIR_OK;
+}
+
+nadir_status_t nadir_earth_centuries(double tt1, double tt2, double *t)
+{
+    nadir_status_t st = check_tt(tt1, tt2);
+    if (st == NADIR_OK) {
+        *t = centuries(tt1, tt2);
+    }
+    return st;
 }
 
 static nadir_status_t check_ut1(double tt1, double tt2, double ut1_1,

@@ -14,6 +14,7 @@
 #include <stddef.h>
 
 #include "ephem_tables.h"
+#include "series_impl.h"
 
 #define PI 3.14159265358979323846
 #define TWO_PI 6.28318530717958647693
@@ -135,33 +136,52 @@ static void poly_eval(const double c[ELP_NPOLY], const double tp[MAX_POW + 1],
     *rate = r;
 }
 
-/*
- * Moon: truncated ELP/MPP02, geocentric, inertial mean ecliptic J2000
- * rotated to ICRF.  Position in m, velocity in m/s.
- * Chapront & Francou (2003); ELPMPP02 documentation eqs. for V, U, r.
- */
-static void moon_icrf(double d_days, double r_m[3], double v_m_s[3])
-{
-    double t_cy = d_days / DAYS_PER_CENTURY;
-    double tp[MAX_POW + 1];
-    double arg[ELP_NARG];
-    double darg[ELP_NARG];
-    double s[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}; /* V U r, dV dU dr */
-    double w1, dw1;
-    double cv, sv, cu, su, p, q, sq, rr;
-    double x[3], dx[3], rot[3][3], ecl[3], decl[3];
-    int k, j, c;
+#if ELP_NTERM != NADIR_MOON_TERMS || VSOP_NTERM != NADIR_EMB_TERMS
+#error "series_impl.h does not match ephem_tables.h"
+#endif
 
-    powers(t_cy, tp);
+nadir_status_t nadir_ephem_days(double tt1, double tt2, double *d)
+{
+    return check_time(tt1, tt2, d);
+}
+
+/* The Moon's arguments and their rates at T (centuries), reduced. */
+static void moon_args(const double tp[MAX_POW + 1], double arg[ELP_NARG],
+                      double darg[ELP_NARG])
+{
+    int j;
     for (j = 0; j < ELP_NARG; j++) {
         poly_eval(ELP_ARG_POLY[j], tp, &arg[j], &darg[j]);
         /* reduce so that the sums below keep full precision */
         arg[j] = fmod(arg[j], TWO_PI);
     }
-    poly_eval(ELP_W1_POLY, tp, &w1, &dw1);
-    w1 = fmod(w1, TWO_PI);
+}
 
-    for (k = 0; k < ELP_NTERM; k++) {
+/*
+ * Moon: truncated ELP/MPP02, geocentric, inertial mean ecliptic J2000
+ * rotated to ICRF.  Chapront & Francou (2003); ELPMPP02 documentation eqs.
+ * for V, U, r.  The terms k0..k1-1 add to acc = (V U r, dV dU dr).
+ */
+void nadir_ephem_moon_part(double d_days, int k0, int k1, double acc[NADIR_MOON_ACC])
+{
+    double t_cy = d_days / DAYS_PER_CENTURY;
+    double tp[MAX_POW + 1];
+    double arg[ELP_NARG];
+    double darg[ELP_NARG];
+    int k, j, c;
+
+    if (k0 < 0) {
+        k0 = 0;
+    }
+    if (k1 > ELP_NTERM) {
+        k1 = ELP_NTERM;
+    }
+    if (k0 >= k1) {
+        return;
+    }
+    powers(t_cy, tp);
+    moon_args(tp, arg, darg);
+    for (k = k0; k < k1; k++) {                   /* bound: ELP_NTERM */
         double th = 0.0;
         double dth = 0.0;
         double sn, cs, tpw, dtpw;
@@ -179,9 +199,29 @@ static void moon_icrf(double d_days, double r_m[3], double v_m_s[3])
             double a = ELP_COEF[k][2 * c];
             double b = ELP_COEF[k][2 * c + 1];
             double g = a * sn + b * cs;
-            s[c] += tpw * g;
-            s[3 + c] += dtpw * g + tpw * (a * cs - b * sn) * dth;
+            acc[c] += tpw * g;
+            acc[3 + c] += dtpw * g + tpw * (a * cs - b * sn) * dth;
         }
+    }
+}
+
+/* Position in m, velocity in m/s, from the complete sums. */
+void nadir_ephem_moon_finish(double d_days, const double acc[NADIR_MOON_ACC],
+                             double r_m[3], double v_m_s[3])
+{
+    double t_cy = d_days / DAYS_PER_CENTURY;
+    double tp[MAX_POW + 1];
+    double s[6];
+    double w1, dw1;
+    double cv, sv, cu, su, p, q, sq, rr;
+    double x[3], dx[3], rot[3][3], ecl[3], decl[3];
+    int k;
+
+    powers(t_cy, tp);
+    poly_eval(ELP_W1_POLY, tp, &w1, &dw1);
+    w1 = fmod(w1, TWO_PI);
+    for (k = 0; k < 6; k++) {
+        s[k] = acc[k];
     }
     s[0] += w1;
     s[3] += dw1;
@@ -224,20 +264,32 @@ static void moon_icrf(double d_days, double r_m[3], double v_m_s[3])
     nadir_vec3_scale(v_m_s, 1.0 / CENTURY_S, v_m_s);
 }
 
+static void moon_icrf(double d_days, double r_m[3], double v_m_s[3])
+{
+    double acc[NADIR_MOON_ACC] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    nadir_ephem_moon_part(d_days, 0, ELP_NTERM, acc);
+    nadir_ephem_moon_finish(d_days, acc, r_m, v_m_s);
+}
+
 /*
- * Heliocentric Earth-Moon barycentre, truncated VSOP87A, rotated to ICRF.
- * Position in m, velocity in m/s.  Bretagnon & Francou (1988).
+ * Heliocentric Earth-Moon barycentre, truncated VSOP87A (Bretagnon &
+ * Francou 1988): the terms k0..k1-1 add to acc = (x, dx) in au and
+ * au per millennium, VSOP axes.
  */
-static void emb_icrf(double d_days, double r_m[3], double v_m_s[3])
+void nadir_ephem_emb_part(double d_days, int k0, int k1, double acc[NADIR_EMB_ACC])
 {
     double t_ml = d_days / (10.0 * DAYS_PER_CENTURY);
     double tp[MAX_POW + 1];
-    double x[3] = {0.0, 0.0, 0.0};
-    double dx[3] = {0.0, 0.0, 0.0};
     int k, c;
 
+    if (k0 < 0) {
+        k0 = 0;
+    }
+    if (k1 > VSOP_NTERM) {
+        k1 = VSOP_NTERM;
+    }
     powers(t_ml, tp);
-    for (k = 0; k < VSOP_NTERM; k++) {
+    for (k = k0; k < k1; k++) {                   /* bound: VSOP_NTERM */
         double w = VSOP_FREQ[k];
         double cs = cos(w * t_ml);
         double sn = sin(w * t_ml);
@@ -248,28 +300,35 @@ static void emb_icrf(double d_days, double r_m[3], double v_m_s[3])
             double a = VSOP_COEF[k][2 * c];
             double b = VSOP_COEF[k][2 * c + 1];
             double g = a * cs + b * sn;
-            x[c] += tpw * g;
-            dx[c] += dtpw * g + tpw * w * (b * cs - a * sn);
+            acc[c] += tpw * g;
+            acc[3 + c] += dtpw * g + tpw * w * (b * cs - a * sn);
         }
     }
-    const_mat_vec(VSOP_TO_ICRF, x, r_m);
-    const_mat_vec(VSOP_TO_ICRF, dx, v_m_s);
-    nadir_vec3_scale(r_m, NADIR_EPHEM_AU_M, r_m);
-    nadir_vec3_scale(v_m_s, NADIR_EPHEM_AU_M / MILLENNIUM_S, v_m_s);
 }
 
-/* Geocentric Sun from the barycentre and the Moon: the Earth sits at
- * EMB - Moon / (1 + EMRAT). */
-static void sun_icrf(double d_days, const double rm[3], const double vm[3],
-                     double r_m[3], double v_m_s[3])
+/* Geocentric Sun from the barycentre's sums and the Moon: the Earth sits
+ * at EMB - Moon / (1 + EMRAT).  Position in m, velocity in m/s. */
+void nadir_ephem_sun_finish(const double acc[NADIR_EMB_ACC], const double rm[3],
+                            const double vm[3], double r_m[3], double v_m_s[3])
 {
     double re[3], ve[3];
     const double f = 1.0 / (1.0 + NADIR_EPHEM_EMRAT);
-    emb_icrf(d_days, re, ve);
+    const_mat_vec(VSOP_TO_ICRF, acc, re);
+    const_mat_vec(VSOP_TO_ICRF, acc + 3, ve);
+    nadir_vec3_scale(re, NADIR_EPHEM_AU_M, re);
+    nadir_vec3_scale(ve, NADIR_EPHEM_AU_M / MILLENNIUM_S, ve);
     nadir_vec3_scale(re, -1.0, re);
     nadir_vec3_scale(ve, -1.0, ve);
     nadir_vec3_axpy(re, f, rm, r_m);
     nadir_vec3_axpy(ve, f, vm, v_m_s);
+}
+
+static void sun_icrf(double d_days, const double rm[3], const double vm[3],
+                     double r_m[3], double v_m_s[3])
+{
+    double acc[NADIR_EMB_ACC] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    nadir_ephem_emb_part(d_days, 0, VSOP_NTERM, acc);
+    nadir_ephem_sun_finish(acc, rm, vm, r_m, v_m_s);
 }
 
 static void copy3(const double a[3], double out[3])

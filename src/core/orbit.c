@@ -26,6 +26,7 @@
 #include "nadir/earth.h"
 #include "nadir/ephem.h"
 #include "nadir/vecmath.h"
+#include "series_impl.h"
 #include "vec_inline.h"
 
 #define NS_PER_S INT64_C(1000000000)
@@ -186,9 +187,146 @@ static void grid_jd(int64_t k, double *j1, double *j2)
     nadir_time_tt_jd(t, j1, j2);
 }
 
+/*
+ * The next grid point, a part per call.  While the caches hold the grid
+ * points k and k + 1, the orbit prepares k + 2 (the one the next refresh
+ * loads) in PRE_PARTS parts of the series (nutation, Moon, barycentre) and
+ * a final part that assembles them; the refresh then copies the result.
+ * The parts sum the same terms in the same order as a direct evaluation:
+ * the values are the same to the bit however the work was spread.  If the
+ * refresh comes before the last part (a few long calls per hour), the rest
+ * is done then.
+ */
+#define PRE_Q_PARTS 8
+#define PRE_MOON_PARTS 18
+#define PRE_EMB_PARTS 11
+#define PRE_PARTS (PRE_Q_PARTS + PRE_MOON_PARTS + PRE_EMB_PARTS + 1)
+#define PRE_Q_ACC 0
+#define PRE_MOON_ACC (PRE_Q_ACC + NADIR_XYS_ACC)
+#define PRE_EMB_ACC (PRE_MOON_ACC + NADIR_MOON_ACC)
+#if PRE_EMB_ACC + NADIR_EMB_ACC > NADIR_ORBIT_PRE_WORK
+#error "NADIR_ORBIT_PRE_WORK (nadir/state.h) is too small"
+#endif
+
+/* Range [k0, k1) of part j of n over total terms. */
+static void part_range(int j, int n, int total, int *k0, int *k1)
+{
+    *k0 = (j * total) / n;
+    *k1 = ((j + 1) * total) / n;
+}
+
+/* One part of the grid point m->pre_k; a failed check abandons it (the
+ * refresh then evaluates directly and reports the error). */
+static void pre_part(fctx_t *c, nadir_orbit_mem_t *m)
+{
+    int j = (int)m->pre_part, k0, k1, i, q_on, eph;
+    double j1, j2, t = 0.0, d = 0.0;
+    grid_jd(m->pre_k, &j1, &j2);
+    if (j == 0) {
+        for (i = 0; i < NADIR_ORBIT_PRE_WORK; i++) {
+            m->pre_work[i] = 0.0;
+        }
+        m->pre_what = (c->need_itrs ? 1u : 0u) | ((c->need_sun || c->need_moon) ? 2u : 0u)
+                      | (c->need_moon ? 4u : 0u);
+    }
+    q_on = (m->pre_what & 1u) != 0;
+    eph = (m->pre_what & 2u) != 0;
+    if ((q_on && nadir_earth_centuries(j1, j2, &t) != NADIR_OK)
+        || (eph && nadir_ephem_days(j1, j2, &d) != NADIR_OK)) {
+        m->pre_part = 0;
+        m->pre_k = INT64_MIN;
+        return;
+    }
+    if (j < PRE_Q_PARTS) {
+        if (q_on) {
+            part_range(j, PRE_Q_PARTS, NADIR_XYS_TERMS, &k0, &k1);
+            nadir_earth_xys_part(t, k0, k1, m->pre_work + PRE_Q_ACC);
+        }
+    } else if (j < PRE_Q_PARTS + PRE_MOON_PARTS) {
+        if (eph) {
+            part_range(j - PRE_Q_PARTS, PRE_MOON_PARTS, NADIR_MOON_TERMS, &k0, &k1);
+            nadir_ephem_moon_part(d, k0, k1, m->pre_work + PRE_MOON_ACC);
+        }
+    } else if (j < PRE_PARTS - 1) {
+        if (eph) {
+            part_range(j - PRE_Q_PARTS - PRE_MOON_PARTS, PRE_EMB_PARTS, NADIR_EMB_TERMS,
+                       &k0, &k1);
+            nadir_ephem_emb_part(d, k0, k1, m->pre_work + PRE_EMB_ACC);
+        }
+    } else {
+        if (q_on) {
+            /* as nadir_earth_icrf_to_cirs: X + dX, Y + dY, s */
+            double x, y, s;
+            nadir_earth_xys_finish(t, m->pre_work + PRE_Q_ACC, &x, &y, &s);
+            if (nadir_earth_cirs_from_xys(x + c->p->cfg.eop.dx_rad, y + c->p->cfg.eop.dy_rad,
+                                          s, m->pre_q) != NADIR_OK) {
+                m->pre_part = 0;
+                m->pre_k = INT64_MIN;
+                return;
+            }
+        }
+        if (eph) {
+            nadir_ephem_moon_finish(d, m->pre_work + PRE_MOON_ACC, m->pre_moon,
+                                    m->pre_moon + 3);
+            nadir_ephem_sun_finish(m->pre_work + PRE_EMB_ACC, m->pre_moon, m->pre_moon + 3,
+                                   m->pre_sun, m->pre_sun + 3);
+            if ((m->pre_what & 4u) == 0u) {
+                memset(m->pre_moon, 0, sizeof m->pre_moon);
+            }
+        }
+    }
+    m->pre_part = (uint32_t)(j + 1);
+}
+
+/* The grid point the caches will load next, if they are in use. */
+static int pre_target(const fctx_t *c, const nadir_orbit_mem_t *m, int64_t *k)
+{
+    int q_use = c->need_itrs, e_use = c->need_sun || c->need_moon;
+    if ((!q_use && !e_use) || (q_use && !m->q_valid) || (e_use && !m->e_valid)
+        || (q_use && e_use && m->q_k != m->e_k)) {
+        return 0;
+    }
+    *k = (q_use ? m->q_k : m->e_k) + 2;
+    return 1;
+}
+
+/* Do one part of the next grid point (none left: nothing). */
+static void pre_advance(fctx_t *c, nadir_orbit_mem_t *m)
+{
+    int64_t k;
+    if (!pre_target(c, m, &k)) {
+        return;
+    }
+    if (m->pre_k != k) {
+        m->pre_k = k;
+        m->pre_part = 0;
+    }
+    if (m->pre_part < PRE_PARTS) {
+        pre_part(c, m);
+    }
+}
+
+/* Complete grid point k now if it is the one in preparation: 1 if its
+ * values are ready in m->pre_*. */
+static int pre_ready(fctx_t *c, nadir_orbit_mem_t *m, int64_t k, uint32_t what)
+{
+    int n;
+    if (m->pre_k != k || m->pre_part == 0 || (m->pre_what & what) != what) {
+        return 0;
+    }
+    for (n = 0; n < PRE_PARTS && m->pre_part < PRE_PARTS && m->pre_k == k; n++) {
+        pre_part(c, m);
+    }
+    return m->pre_k == k && m->pre_part == PRE_PARTS;
+}
+
 static void load_q(fctx_t *c, int64_t k, double q[3][3])
 {
     double j1, j2;
+    if (c->m != NULL && pre_ready(c, c->m, k, 1u)) {
+        memcpy(q, c->m->pre_q, sizeof c->m->pre_q);
+        return;
+    }
     grid_jd(k, &j1, &j2);
     fail(c, nadir_earth_icrf_to_cirs(j1, j2, c->p->cfg.eop.dx_rad,
                                      c->p->cfg.eop.dy_rad, q));
@@ -197,6 +335,12 @@ static void load_q(fctx_t *c, int64_t k, double q[3][3])
 static void load_eph(fctx_t *c, int64_t k, double sun[6], double moon[6])
 {
     double j1, j2;
+    if (c->m != NULL && pre_ready(c, c->m, k, c->need_moon ? 6u : 2u)
+        && (c->need_moon || (c->m->pre_what & 4u) == 0u)) {
+        memcpy(sun, c->m->pre_sun, sizeof c->m->pre_sun);
+        memcpy(moon, c->m->pre_moon, sizeof c->m->pre_moon);
+        return;
+    }
     grid_jd(k, &j1, &j2);
     if (c->need_moon) {
         fail(c, nadir_ephem_sun_moon(j1, j2, sun, sun + 3, moon, moon + 3));
@@ -372,6 +516,15 @@ static void setup(fctx_t *c, const nadir_prop_t *p, nadir_orbit_mem_t *m,
     c->p = p;
     c->m = m;
     c->t0 = t0;
+    if (m != NULL && m->force_sig != p->force_sig) {
+        /* another force model (or Earth orientation): nothing kept holds */
+        m->valid = 0;
+        m->q_valid = 0;
+        m->e_valid = 0;
+        m->pre_part = 0;
+        m->env_valid[0] = m->env_valid[1] = 0;
+        m->force_sig = p->force_sig;
+    }
     c->err = NADIR_OK;
     c->flags = 0;
     /* the attitude torques of the next step reuse the orbit's environment */
@@ -827,6 +980,11 @@ nadir_status_t nadir_orbit_advance(const nadir_prop_t *p,
     for (k = 0; k < need && c.err == NADIR_OK; k++) {   /* bound: NADIR_MAX_SUBSTEPS */
         gj_step(&c, mem);
     }
+    /* a part of the next cache grid point; a call that took an integrator
+     * step leaves it to the next call when most calls take none */
+    if (c.err == NADIR_OK && (need == 0 || mem->h_ns < 4 * (t1.tt_ns - t0.tt_ns))) {
+        pre_advance(&c, mem);
+    }
     if (c.err != NADIR_OK) {
         mem->valid = 0;
         return c.err;
@@ -847,6 +1005,52 @@ nadir_status_t nadir_orbit_advance(const nadir_prop_t *p,
     memcpy(a1, a, sizeof a);
     if (flags != NULL) {
         *flags |= c.flags;
+    }
+    return NADIR_OK;
+}
+
+nadir_status_t nadir_orbit_start(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
+                                 nadir_time_t t0, const double r0[3],
+                                 const double v0[3], double dt, uint32_t *flags)
+{
+    fctx_t c;
+    nadir_time_t t1;
+    double wmax;
+    int64_t h_ns;
+    int capped = 0, n;
+    if (p->cfg.gravity == NADIR_GRAVITY_NONE && !p->cfg.srp && !p->cfg.drag
+        && p->cfg.third_body == 0) {
+        mem->valid = 0;
+        return NADIR_OK;
+    }
+    if (nadir_time_add(t0, dt, &t1, NULL) != NADIR_OK || t1.tt_ns <= t0.tt_ns) {
+        return NADIR_EINVAL;
+    }
+    setup(&c, p, mem, t0);
+    if (c.err != NADIR_OK) {
+        return c.err;
+    }
+    wmax = max_rate(p->gm_central_m3_s2, r0, v0);
+    if (!isfinite(wmax)) {
+        return NADIR_ERANGE;
+    }
+    h_ns = plan_step(wmax, t1.tt_ns - t0.tt_ns, &capped);
+    gj_start(&c, mem, r0, v0, h_ns, wmax);
+    for (n = 0; n < PRE_PARTS && c.err == NADIR_OK; n++) {
+        pre_advance(&c, mem);
+    }
+    if (c.err != NADIR_OK) {
+        mem->valid = 0;
+        return c.err;
+    }
+    mem->valid = 1;
+    mem->substeps = 0;
+    mem->force_sig = p->force_sig;
+    mem->out_t_ns = t0.tt_ns;
+    memcpy(mem->out_r_m, r0, sizeof mem->out_r_m);
+    memcpy(mem->out_v_m_s, v0, sizeof mem->out_v_m_s);
+    if (flags != NULL) {
+        *flags |= c.flags | NADIR_FLAG_ORBIT_START | (capped ? NADIR_FLAG_SUBSTEP_CAP : 0u);
     }
     return NADIR_OK;
 }

@@ -24,6 +24,14 @@ nadir_status_t nadir_orbit_advance(const nadir_prop_t *p,
                                    double dt, double r1[3], double v1[3],
                                    double a1[3], uint32_t *flags);
 
+/**
+ * Start the integrator at (t0, r0, v0) for calls of dt, fill the caches and
+ * prepare the next grid point (nadir_prop_start).
+ */
+nadir_status_t nadir_orbit_start(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
+                                 nadir_time_t t0, const double r0[3],
+                                 const double v0[3], double dt, uint32_t *flags);
+
 /** What the attitude torques need from the environment at one epoch. */
 typedef struct {
     double sun_icrf_m[3];      /**< geocentric Sun */

@@ -771,3 +771,34 @@ nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
     attitude_step(p, s, &ev, cmd, dt, t1, r1, v1, a1, flags);
     return ((s->flags & NADIR_FLAGS_LIMITS) != 0) ? NADIR_LIMITED : NADIR_OK;
 }
+
+nadir_status_t nadir_prop_start(const nadir_prop_t *p, nadir_state_t *s, double dt_s)
+{
+    double dt;
+    nadir_time_t t1;
+    uint32_t flags = 0;
+    nadir_status_t st;
+    if (p == NULL || s == NULL || !isfinite(dt_s) || !(dt_s > 0.0)) {
+        return NADIR_EINVAL;
+    }
+    if (p->sc.n_wheels > NADIR_MAX_WHEELS || !finite_state(s, p->sc.n_wheels)) {
+        return NADIR_EINVAL;
+    }
+    if (p->cfg.gravity != NADIR_GRAVITY_NONE
+        && !(nadir_vec3_norm(s->pos[NADIR_FRAME_ICRF].r_m) > 0.0)) {
+        return NADIR_EINVAL;
+    }
+    st = nadir_time_add(s->t, dt_s, &t1, &dt);
+    if (st != NADIR_OK) {
+        return st;
+    }
+    if (!(dt > 0.0)) {
+        return NADIR_EINVAL;
+    }
+    st = nadir_orbit_start(p, &s->orbit, s->t, s->pos[NADIR_FRAME_ICRF].r_m,
+                           s->pos[NADIR_FRAME_ICRF].v_m_s, dt, &flags);
+    if (st != NADIR_OK) {
+        s->orbit.valid = 0;
+    }
+    return st;
+}
