@@ -46,16 +46,25 @@ typedef struct {
 static sil_cfg_t g_cfg;
 static fsw_t g_fsw;
 
-/* A writable copy of a string for an argv (the process ends soon). */
-static char *sdup(const char *s)
+/* Writable copies of the strings of an argv, in the caller's buffer. */
+#define ARG_BUF 8192
+typedef struct {
+    char buf[ARG_BUF];
+    size_t used;
+    int full;            /* a string did not fit */
+} argbuf_t;
+
+static char *sdup(argbuf_t *b, const char *s)
 {
     size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d == NULL) {
-        fputs("nadir-sil: out of memory\n", stderr);
-        exit(1);
+    char *d;
+    if (n > ARG_BUF - 1 - b->used) {          /* the last byte stays NUL */
+        b->full = 1;
+        return b->buf + ARG_BUF - 1;   /* the terminating NUL: an empty string */
     }
+    d = b->buf + b->used;
     memcpy(d, s, n);
+    b->used += n;
     return d;
 }
 
@@ -116,10 +125,14 @@ static int run_wait(char *const argv[])
 /* Can this process create a network namespace?  (`unshare -n true`) */
 static int can_unshare(void)
 {
+    static argbuf_t b;
     char *argv[4];
-    argv[0] = sdup("unshare");
-    argv[1] = sdup("-n");
-    argv[2] = sdup("true");
+    b.used = 0;
+    b.full = 0;
+    b.buf[ARG_BUF - 1] = '\0';
+    argv[0] = sdup(&b, "unshare");
+    argv[1] = sdup(&b, "-n");
+    argv[2] = sdup(&b, "true");
     argv[3] = NULL;
     return run_wait(argv) == 0;
 }
@@ -128,6 +141,7 @@ static int can_unshare(void)
  * a multicast route on it. */
 static int rerun_in_netns(int argc, char **argv)
 {
+    static argbuf_t b;
     char *args[MAX_ARGS + 8];
     int i, n = 0;
     char exe[PATH_MAX];
@@ -136,17 +150,24 @@ static int rerun_in_netns(int argc, char **argv)
         return -1;
     }
     exe[len] = '\0';
-    args[n++] = sdup("unshare");
-    args[n++] = sdup("-n");
-    args[n++] = sdup("sh");
-    args[n++] = sdup("-c");
-    args[n++] = sdup(NADIR_LCM_NETNS_SH);
+    b.used = 0;
+    b.full = 0;
+    b.buf[ARG_BUF - 1] = '\0';
+    args[n++] = sdup(&b, "unshare");
+    args[n++] = sdup(&b, "-n");
+    args[n++] = sdup(&b, "sh");
+    args[n++] = sdup(&b, "-c");
+    args[n++] = sdup(&b, NADIR_LCM_NETNS_SH);
     args[n++] = exe;
     for (i = 1; i < argc; i++) {
         args[n++] = argv[i];
     }
-    args[n++] = sdup("--in-netns");
+    args[n++] = sdup(&b, "--in-netns");
     args[n] = NULL;
+    if (b.full) {
+        fprintf(stderr, "nadir-sil: arguments too long\n");
+        return -1;
+    }
     return run_wait(args);
 }
 
@@ -199,6 +220,7 @@ static int reap(pid_t pid, double timeout_s)
 static int run_processes(const opts_t *o, const char *url, const char *log)
 {
     char dir[PATH_MAX], fsw[PATH_MAX + 16], ctrl[PATH_MAX + 16];
+    static argbuf_t b;
     char *fa[MAX_ARGS], *ca[MAX_ARGS];
     char line[64];
     int nf = 0, nc = 0, fd = -1, rc_f, rc_c;
@@ -212,29 +234,36 @@ static int run_processes(const opts_t *o, const char *url, const char *log)
     }
     snprintf(fsw, sizeof fsw, "%s/nadir-fsw", dir);
     snprintf(ctrl, sizeof ctrl, "%s/nadir-ctrl", dir);
+    b.used = 0;
+    b.full = 0;
+    b.buf[ARG_BUF - 1] = '\0';
     ca[nc++] = ctrl;
-    ca[nc++] = sdup(o->scn);
-    ca[nc++] = sdup("--url");
-    ca[nc++] = sdup(url);
-    ca[nc++] = sdup("--ready");
+    ca[nc++] = sdup(&b, o->scn);
+    ca[nc++] = sdup(&b, "--url");
+    ca[nc++] = sdup(&b, url);
+    ca[nc++] = sdup(&b, "--ready");
     ca[nc] = NULL;
     fa[nf++] = fsw;
-    fa[nf++] = sdup(o->scn);
-    fa[nf++] = sdup("--url");
-    fa[nf++] = sdup(url);
-    fa[nf++] = sdup("--log");
-    fa[nf++] = sdup(log);
-    fa[nf++] = sdup("--progress");
-    fa[nf++] = sdup(o->realtime ? "--realtime" : "--lockstep");
+    fa[nf++] = sdup(&b, o->scn);
+    fa[nf++] = sdup(&b, "--url");
+    fa[nf++] = sdup(&b, url);
+    fa[nf++] = sdup(&b, "--log");
+    fa[nf++] = sdup(&b, log);
+    fa[nf++] = sdup(&b, "--progress");
+    fa[nf++] = sdup(&b, o->realtime ? "--realtime" : "--lockstep");
     if (o->duration != NULL) {
-        fa[nf++] = sdup("--duration");
-        fa[nf++] = sdup(o->duration);
+        fa[nf++] = sdup(&b, "--duration");
+        fa[nf++] = sdup(&b, o->duration);
     }
     if (o->rate != NULL) {
-        fa[nf++] = sdup("--rate");
-        fa[nf++] = sdup(o->rate);
+        fa[nf++] = sdup(&b, "--rate");
+        fa[nf++] = sdup(&b, o->rate);
     }
     fa[nf] = NULL;
+    if (b.full) {
+        fprintf(stderr, "nadir-sil: arguments too long\n");
+        return -1;
+    }
 
     pc = spawn(ca, &fd);
     if (pc < 0) {

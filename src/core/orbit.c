@@ -740,6 +740,20 @@ static void keep_node_env(fctx_t *c, nadir_orbit_mem_t *m, env_t *e, const doubl
     m->env_valid[1] = bits;
 }
 
+/* The start node's acceleration and environment (a frame of its own, off
+ * the start-up's deepest path). */
+NADIR_NOINLINE static void start_node(fctx_t *c, nadir_orbit_mem_t *m, const double r0[3],
+                                      const double v0[3])
+{
+    env_t e;
+    env_at(c, 0.0, &e);
+    e.have_rho = 0;
+    accel(c, &e, r0, v0, m->f[NH - 1]);
+    m->env_valid[1] = 0u;
+    keep_node_env(c, m, &e, r0);
+    m->env_valid[0] = 0u;
+}
+
 /* Start the history at the node (t0, r0, v0): accelerations at -8h .. 0
  * by integrating backwards, then the sums from the corrector formulas at
  * the start point:
@@ -750,18 +764,12 @@ NADIR_NOINLINE static void gj_start(fctx_t *c, nadir_orbit_mem_t *m, const doubl
     double y[6], sub, h = (double)h_ns / (double)NS_PER_S;
     uint32_t k, j, nsub;
     double want = ceil(wmax * h / START_ANGLE_RAD);
-    env_t e;
     nsub = (want < 1.0) ? 1u : (want > (double)NADIR_MAX_SUBSTEPS
                                     ? (uint32_t)NADIR_MAX_SUBSTEPS : (uint32_t)want);
     sub = h / (double)nsub;
     memcpy(y, r0, 3 * sizeof(double));
     memcpy(y + 3, v0, 3 * sizeof(double));
-    env_at(c, 0.0, &e);
-    e.have_rho = 0;
-    accel(c, &e, r0, v0, m->f[NH - 1]);
-    m->env_valid[1] = 0u;
-    keep_node_env(c, m, &e, r0);
-    m->env_valid[0] = 0u;
+    start_node(c, m, r0, v0);
     for (k = 1; k < NH; k++) {                    /* bound: NH */
         for (j = 0; j < nsub; j++) {              /* bound: NADIR_MAX_SUBSTEPS */
             dopri_step(c, -((double)(k - 1) * h + (double)j * sub), y, -sub);
@@ -847,7 +855,7 @@ NADIR_NOINLINE static void gj_step(fctx_t *c, nadir_orbit_mem_t *m)
  * at most (r^(6) ~ n^6 r on a near-circular orbit of mean motion n):
  * 1e-8 m for a LEO at the default 17 s nodes; the velocity and the
  * acceleration come from its derivatives. */
-static void interp_node(const nadir_orbit_mem_t *m, int64_t t_ns, double r[3],
+NADIR_NOINLINE static void interp_node(const nadir_orbit_mem_t *m, int64_t t_ns, double r[3],
                         double v[3], double a[3])
 {
     double h = m->h_s, s, s2, s3, s4, s5, b[6], d[6], dd[6];

@@ -529,10 +529,10 @@ static void env_setup(const nadir_prop_t *p, const nadir_env_t *env, env_t *ev)
  * (Harris-Priester), the velocity relative to the co-rotating atmosphere,
  * the Sun's direction from the object, the flux at its distance and the
  * illuminated fraction (conical Earth shadow). */
-static nadir_status_t env_from_models(const nadir_prop_t *p,
-                                      nadir_orbit_mem_t *mem, nadir_time_t t,
-                                      const double r[3], const double v[3],
-                                      env_t *c, uint32_t *flags)
+NADIR_NOINLINE static nadir_status_t env_from_models(const nadir_prop_t *p,
+                                                     nadir_orbit_mem_t *mem, nadir_time_t t,
+                                                     const double r[3], const double v[3],
+                                                     env_t *c, uint32_t *flags)
 {
     nadir_orbit_envpt_t e;
     double d[3], wxr[3], flux = 0.0, nu = 0.0;
