@@ -20,6 +20,8 @@
 #include "nadir/nadir.h"
 #include "data/orbit/j2_ref.h"
 #include "data/orbit/field21_ref.h"
+/* white box: the attitude environment between the integrator's nodes */
+#include "../src/core/orbit_impl.h"
 
 static nadir_time_t epoch(void)
 {
@@ -366,6 +368,58 @@ static void test_prop_start(void)
     CHECK(b.orbit.valid == 0);
 }
 
+/* The attitude environment between nodes (density, Sun) interpolated
+ * linearly from the two nodes, against the models evaluated at each call:
+ * a 500 km, 51.6 deg LEO (e 0.002) at 10 Hz over two orbits. */
+static void test_env_between_nodes(void)
+{
+    nadir_sc_t sc = sc_ball();
+    nadir_prop_cfg_t cfg;
+    nadir_prop_t p;
+    nadir_state_t s;
+    double r[3], v[3], q[4] = {0, 0, 0, 1}, w[3] = {0, 0, 0};
+    double worst_rho = 0.0, worst_sun = 0.0;
+    long k, n = 0;
+    const double gm = NADIR_GM_EARTH_M3_S2;
+    nadir_prop_cfg_default(&cfg);
+    cfg.gravity = NADIR_GRAVITY_J2;
+    cfg.drag = 1;
+    cfg.area_m2 = 0.1;
+    cfg.torques = NADIR_TORQUE_AERO | NADIR_TORQUE_SRP;
+    CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
+    elements_to_rv(gm, 6878137.0, 0.002, 0.9006, 0.3, 0.5, 0.0, r, v);
+    CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), r, v, q, w, NULL), NADIR_OK);
+    for (k = 0; k < 2L * 56800L; k++) {
+        if (nadir_prop_step(&p, &s, NULL, NULL, 0.1) < 0) {
+            CHECK(0);
+            return;
+        }
+        if (k % 7 == 0) {
+            nadir_orbit_envpt_t a, b;
+            nadir_orbit_mem_t direct = s.orbit;
+            double d[3];
+            direct.valid = 0;         /* the models at this point */
+            if (nadir_orbit_env(&p, &s.orbit, s.t, s.pos[NADIR_FRAME_ICRF].r_m, 1, &a, NULL)
+                    != NADIR_OK
+                || nadir_orbit_env(&p, &direct, s.t, s.pos[NADIR_FRAME_ICRF].r_m, 1, &b, NULL)
+                       != NADIR_OK) {
+                CHECK(0);
+                return;
+            }
+            worst_rho = fmax(worst_rho, fabs(a.density_kg_m3 / b.density_kg_m3 - 1.0));
+            nadir_vec3_axpy(a.sun_icrf_m, -1.0, b.sun_icrf_m, d);
+            worst_sun = fmax(worst_sun, nadir_vec3_norm(d));
+            n++;
+        }
+    }
+    printf("attitude environment between nodes %.0f s apart (%ld points, 2 orbits at"
+           " 10 Hz): density %.2g relative, Sun %.2g m\n", s.orbit.h_s, n, worst_rho,
+           worst_sun);
+    CHECK(n > 10000);
+    CHECK(worst_rho <= 2e-4);
+    CHECK(worst_sun <= 1.0);
+}
+
 static void test_restart_and_errors(void)
 {
     nadir_sc_t sc = sc_ball();
@@ -397,6 +451,17 @@ static void test_restart_and_errors(void)
     CHECK(nadir_prop_step(&p, &s, NULL, NULL, 20000.0) >= 0);
     CHECK((s.flags & NADIR_FLAG_ORBIT_START) != 0);
     CHECK(s.orbit.h_s > 10.0);
+    /* a finite but absurd velocity (found by the scenario fuzzer): a range
+     * error, for the step and for the start, and nothing written */
+    {
+        double vbad[3] = {0.0, 9e112, 0.0};
+        CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), r, vbad, q, w, NULL), NADIR_OK);
+        s0 = s;
+        CHECK_EQ_INT(nadir_prop_step(&p, &s, NULL, NULL, 10.0), NADIR_ERANGE);
+        CHECK(memcmp(&s, &s0, offsetof(nadir_state_t, orbit)) == 0);
+        CHECK_EQ_INT(nadir_prop_start(&p, &s, 0.1), NADIR_ERANGE);
+        CHECK(memcmp(&s, &s0, offsetof(nadir_state_t, orbit)) == 0);
+    }
     /* an orbit below the density tables fails and changes nothing */
     cfg.drag = 1;
     cfg.area_m2 = 1.0;
@@ -552,6 +617,7 @@ int main(void)
     test_between_nodes();
     test_cache_prefetch();
     test_prop_start();
+    test_env_between_nodes();
     test_restart_and_errors();
     return HARNESS_DONE();
 }

@@ -36,34 +36,51 @@
  * max_torque * h / J within one sub-step); friction is evaluated at every
  * stage.
  *
- * Orbit: integrated over the outer step by an 8th-order Gauss-Jackson
- * (position) / summed Adams (velocity) predictor-corrector with a fixed
- * step (src/core/orbit.c): the outer step is split into equal integrator
- * steps of at most NADIR_ORBIT_STEP_ANGLE_RAD of orbital motion at the
- * fastest point of the osculating orbit.  Why: COSMOS uses Gauss-Jackson;
- * a multistep method costs one full force evaluation (plus one central
- * term) per step where an 8th-order Runge-Kutta costs 13, and the force is
- * the expensive part.  The history is started by integrating backwards
- * over eight steps (fifth-order Dormand-Prince, 0.001 rad sub-steps) on the
- * first step and whenever the step length, the force model or the ICRF
- * position/velocity no longer match it (NADIR_FLAG_ORBIT_START); that step
- * costs ~60 force evaluations more.  Forces: nadir/orbit.h.  Slow-varying
- * inputs are cached on an hourly grid of TT (NADIR_ORBIT_CACHE_GRID_S):
- * the precession-nutation matrix interpolated linearly (error ~10 uas),
- * the Sun and Moon by cubic Hermite from the series' positions and
- * velocities (error ~1 cm for the Moon); results depend on the epoch only,
- * never on the history of calls.  Measured over one day (tests/test_orbit.c):
- * two-body LEO 2.4e-7 m, Molniya 3.3e-6 m, GEO 9e-8 m; J2 LEO 0.6 mm
- * against an independent high-precision integration; EGM2008 21x21 LEO
- * 0.6 mm against Orekit.  Inside the outer step the attitude sub-steps read
- * the position from the cubic Hermite interpolant of the orbit's end
- * points (error ~ dt^4 n^4 r / 384: 2e-8 m for a LEO and dt = 1 s).
+ * Orbit: an 8th-order Gauss-Jackson (position) / summed Adams (velocity)
+ * predictor-corrector with a fixed step on a grid of its own
+ * (src/core/orbit.c).  Its step is chosen when it starts, for the call's
+ * step dt: a call that turns more than NADIR_ORBIT_STEP_ANGLE_RAD of
+ * orbital motion (at the fastest point of the osculating orbit) is split
+ * into equal integrator steps; a shorter call gets the largest whole
+ * multiple of dt that turns no more than that (at most
+ * NADIR_ORBIT_MAX_NODE_CALLS), so that every m-th call ends on a node and
+ * the calls in between take the quintic Hermite polynomial through the two
+ * nodes around them (position, velocity, acceleration; error h^6 n^6 r /
+ * 46080: 2e-8 m measured for a LEO at 10 Hz and 18 s nodes).  Why:
+ * COSMOS uses Gauss-Jackson; a multistep method costs one full force
+ * evaluation (plus one central term) per step where an 8th-order
+ * Runge-Kutta costs 13, and at 10 Hz the force is then evaluated every
+ * ~170 calls instead of every call.  The history is started by
+ * integrating backwards over eight steps (fifth-order Dormand-Prince,
+ * 0.001 rad sub-steps), by nadir_prop_start or else by the first step, and
+ * again whenever the force model or the ICRF position/velocity no longer
+ * match the point the integrator last gave out, or a call would need more
+ * than NADIR_MAX_SUBSTEPS integrator steps (NADIR_FLAG_ORBIT_START); a new
+ * call length keeps the grid.  Forces: nadir/orbit.h.  Slow-varying inputs
+ * are cached on an hourly grid of TT (NADIR_ORBIT_CACHE_GRID_S): the
+ * precession-nutation matrix interpolated linearly (error ~10 uas), the
+ * Sun and Moon by cubic Hermite from the series' positions and velocities
+ * (error ~1 cm for the Moon); the next grid point is computed a part per
+ * call during the hour before it is needed, with the same values to the
+ * bit as a direct evaluation, so no call pays for a whole refresh.
+ * Results depend on the epoch and the integrator's grid, never on how the
+ * work was spread over calls.  Measured over one day (tests/test_orbit.c):
+ * two-body LEO 3e-7 m, Molniya 2.5e-6 m, GEO 1e-7 m; J2 LEO 0.6 mm against
+ * an independent high-precision integration (also at 10 Hz calls);
+ * EGM2008 21x21 LEO 0.6 mm against Orekit.  Inside the outer step the
+ * attitude sub-steps read the position from the cubic Hermite interpolant
+ * of the step's end points (error ~ dt^4 n^4 r / 384: 2e-8 m for a LEO and
+ * dt = 1 s).
  *
  * Environment: with env == NULL the attitude torques take their
  * environment from the models at the step's start (Harris-Priester
  * density, velocity relative to the co-rotating atmosphere, the Sun's
  * direction from the object, the flux at its distance and the illuminated
- * fraction), the same values the orbit's forces use.
+ * fraction), the same values the orbit's forces use.  Between the orbit
+ * integrator's nodes the density and the Sun's position are interpolated
+ * linearly from the nodes (measured against the models at every call:
+ * 9e-5 of the density, 0.25 m of the Sun's position, for a 500 km LEO at
+ * 10 Hz); the flux and the shadow are evaluated at the object's position.
  *
  * Time: the state's epoch advances in whole nanoseconds (nadir/time.h);
  * dt is rounded to 1 ns and the dynamics integrate exactly that length of

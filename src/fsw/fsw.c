@@ -211,6 +211,13 @@ int fsw_init(fsw_t *f, const sil_cfg_t *cfg, const fsw_opts_t *o,
         fsw_wheels_close(&f->wheels);
         return -1;
     }
+    /* the integrator's start-up before the loop, not in its first period */
+    st = nadir_prop_start(&f->prop, &f->s, f->dt_s);
+    if (st != NADIR_OK) {
+        fprintf(err, "nadir-fsw: initial state rejected (%s)\n", nadir_status_str(st));
+        fsw_wheels_close(&f->wheels);
+        return -1;
+    }
     f->every_state = every(o->state_hz > 0.0 ? o->state_hz : cfg->state_hz, f->dt_s);
     f->every_status = every(cfg->status_hz, f->dt_s);
     f->every_health = every(cfg->health_hz, f->dt_s);

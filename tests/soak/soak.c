@@ -46,7 +46,7 @@
 #define EARTH_RADIUS_M 6378137.0
 #define MAX_REPORTS 5
 
-enum { I_STATUS, I_LIMIT, I_FINITE, I_QNORM, I_EPOCH, I_WHEEL, I_TOTAL, I_ALT, I_POINT, I_N };
+enum { I_STATUS, I_LIMIT, I_FINITE, I_QNORM, I_EPOCH, I_WHEEL, I_TOTAL, I_ALT, I_POINT, I_RESTART, I_N };
 static const char *const inv_names[I_N] = {
     "every step returns OK or LIMITED",
     "no limit reached (and LIMITED exactly when a limit flag is raised)",
@@ -56,7 +56,8 @@ static const char *const inv_names[I_N] = {
     "each wheel within its momentum budget",
     "total wheel momentum within budget",
     "altitude within 300..700 km",
-    "pointing error below 0.01 rad after the first orbit"};
+    "pointing error below 0.01 rad after the first orbit",
+    "no orbit-integrator restart after nadir_prop_start"};
 
 static long failures[I_N];
 
@@ -138,7 +139,8 @@ int main(int argc, char **argv)
     scene_initial(r, v, q, w);
     if (nadir_prop_init(&p, &sc, &cfg) != NADIR_OK
         || nadir_time_from_mjd_utc(SCENE_MJD_UTC, &t0, NULL) != NADIR_OK
-        || nadir_state_init(&s, &p, t0, r, v, q, w, ws) != NADIR_OK) {
+        || nadir_state_init(&s, &p, t0, r, v, q, w, ws) != NADIR_OK
+        || nadir_prop_start(&p, &s, DT_S) != NADIR_OK) {
         printf("FAIL the soak scene does not initialise\n0 passed, 1 failed\n");
         return 1;
     }
@@ -172,6 +174,9 @@ int main(int argc, char **argv)
         } else if (st == NADIR_LIMITED) {
             limited++;
             report(I_LIMIT, k, "flags 0x%04.0f%.0s", (double)(s.flags & NADIR_FLAGS_LIMITS), 0.0);
+        }
+        if ((s.flags & NADIR_FLAG_ORBIT_START) != 0) {
+            report(I_RESTART, k, "flags 0x%04.0f%.0s", (double)s.flags, 0.0);
         }
         if (!finite_state(&s, p.sc.n_wheels)) {
             report(I_FINITE, k, "a non-finite number%.0s%.0s", 0.0, 0.0);
