@@ -14,7 +14,8 @@
  * ("start": a step that started the orbit integrator, which none should:
  * nadir_prop_start does it before the loop, and is timed and counted on
  * its own; "refresh": a step that moved the hourly Earth-orientation or Sun/Moon cache, "node": a step that took
- * an orbit-integrator step, "prepare": a step that computed a part of the
+ * an orbit-integrator step, "ahead": a step that evaluated a part of the
+ * next node's forces, "prepare": a step that computed a part of the
  * next cache grid point, "plain": any other, where the excess is the
  * machine's, not the step's).
  *
@@ -146,6 +147,10 @@ static const char *kind_of(const nadir_state_t *before, const nadir_state_t *aft
     }
     if (after->orbit.valid && after->orbit.substeps > 0) {
         return "node";
+    }
+    if (before->orbit.pend != after->orbit.pend
+        || before->orbit.gwork.m != after->orbit.gwork.m) {
+        return "ahead";
     }
     if (before->orbit.pre_part != after->orbit.pre_part
         || before->orbit.pre_k != after->orbit.pre_k) {

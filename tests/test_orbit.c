@@ -199,6 +199,38 @@ static void test_drag_srp(void)
     CHECK_EQ_INT(nadir_orbit_accel(&p, epoch(), r, v, a, NULL), NADIR_ERANGE);
 }
 
+/* Calls of 1 s against calls of 17 s from the same state: the count of
+ * 17 s points where both give the same position and velocity, bit for bit. */
+static void nodes_match(const nadir_prop_t *p, const double r[3], const double v[3],
+                        long *same, long *nodes)
+{
+    static nadir_state_t s, big;
+    double q[4] = {0, 0, 0, 1}, w[3] = {0, 0, 0};
+    long k;
+    *same = 0;
+    *nodes = 0;
+    if (nadir_state_init(&s, p, epoch(), r, v, q, w, NULL) != NADIR_OK
+        || nadir_state_init(&big, p, epoch(), r, v, q, w, NULL) != NADIR_OK) {
+        return;
+    }
+    for (k = 1; k <= 17 * 200; k++) {
+        if (nadir_prop_step(p, &s, NULL, NULL, 1.0) < 0) {
+            return;
+        }
+        if (k % 17 == 0) {
+            if (nadir_prop_step(p, &big, NULL, NULL, 17.0) < 0 || s.orbit.h_s != 17.0
+                || big.orbit.h_s != 17.0) {
+                return;
+            }
+            (*nodes)++;
+            *same += memcmp(s.pos[NADIR_FRAME_ICRF].r_m, big.pos[NADIR_FRAME_ICRF].r_m,
+                            sizeof(double) * 3) == 0
+                     && memcmp(s.pos[NADIR_FRAME_ICRF].v_m_s, big.pos[NADIR_FRAME_ICRF].v_m_s,
+                               sizeof(double) * 3) == 0;
+        }
+    }
+}
+
 /* Short calls between the integrator's nodes: the interpolated state
  * against Kepler at every call, the interpolated acceleration against the
  * point mass at the interpolated position, and the nodes themselves bit for
@@ -208,7 +240,7 @@ static void test_between_nodes(void)
     nadir_sc_t sc = sc_ball();
     nadir_prop_cfg_t cfg;
     nadir_prop_t p;
-    nadir_state_t s, big;
+    nadir_state_t s;
     double r[3], v[3], q[4] = {0, 0, 0, 1}, w[3] = {0, 0, 0};
     double worst = 0.0, worst_v = 0.0, worst_a = 0.0, t = 0.0;
     const double gm = NADIR_GM_EARTH_M3_S2, a = 6778137.0, e = 0.001, inc = 0.9;
@@ -245,22 +277,22 @@ static void test_between_nodes(void)
     CHECK(worst_v <= 1e-8);
     CHECK(worst_a <= 1e-9);
     CHECK(starts == 1);
-    /* nodes: calls of 1 s (a node every 17) against calls of 17 s */
-    CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), r, v, q, w, NULL), NADIR_OK);
-    CHECK_EQ_INT(nadir_state_init(&big, &p, epoch(), r, v, q, w, NULL), NADIR_OK);
-    for (k = 1; k <= 17 * 200; k++) {
-        CHECK(nadir_prop_step(&p, &s, NULL, NULL, 1.0) >= 0);
-        if (k % 17 == 0) {
-            CHECK(nadir_prop_step(&p, &big, NULL, NULL, 17.0) >= 0);
-            nodes++;
-            same += memcmp(s.pos[NADIR_FRAME_ICRF].r_m, big.pos[NADIR_FRAME_ICRF].r_m,
-                           sizeof(double) * 3) == 0
-                    && memcmp(s.pos[NADIR_FRAME_ICRF].v_m_s, big.pos[NADIR_FRAME_ICRF].v_m_s,
-                              sizeof(double) * 3) == 0;
-        }
-    }
-    CHECK_NEAR(s.orbit.h_s, 17.0, 0.0);
-    CHECK_NEAR(big.orbit.h_s, 17.0, 0.0);
+    /* nodes: calls of 1 s (a node every 17, evaluated ahead in parts)
+     * against calls of 17 s (each one node, evaluated at once) */
+    nodes_match(&p, r, v, &same, &nodes);
+    CHECK(same == nodes);
+    /* the same with every force: the field's orders, the environment and
+     * the other forces spread over the calls between nodes */
+    cfg.gravity = NADIR_GRAVITY_FIELD;
+    cfg.degree = 21;
+    cfg.third_body = NADIR_THIRD_SUN | NADIR_THIRD_MOON;
+    cfg.drag = 1;
+    cfg.srp = 1;
+    cfg.area_m2 = 1.0;
+    CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
+    nodes_match(&p, r, v, &same, &nodes);
+    printf("nodes of 1 s calls (evaluated ahead in parts) equal to those of 17 s calls:"
+           " %ld of %ld (21x21, Sun, Moon, drag, radiation)\n", same, nodes);
     CHECK(same == nodes);
 }
 

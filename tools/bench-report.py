@@ -84,11 +84,12 @@ def main():
     print()
     print('Instructions by kind of step (callgrind, one hour of steps): the median '
           'plain step, and the largest step of each other kind with its ratio to '
-          'that median ("node": an orbit-integrator step; "prepare": a part of the '
+          'that median ("node": an orbit-integrator step; "ahead": a part of the '
+          'next node\'s forces, evaluated ahead; "prepare": a part of the '
           'next hourly grid point; "refresh": the hourly caches move; "start": the '
           'integrator\'s start-up).')
     print()
-    kinds = ('node', 'prepare', 'refresh', 'start')
+    kinds = ('node', 'ahead', 'prepare', 'refresh', 'start')
     print('| configuration | plain (median) | %s |' % ' | '.join(kinds))
     print('|---|---:|%s' % ('---:|' * len(kinds)))
     for r in rows:

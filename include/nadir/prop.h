@@ -186,6 +186,8 @@ typedef struct {
     double surf_k[NADIR_MAX_SURFACES][4];
     /** per surface: centre of pressure x normal, m (Body) */
     double surf_cpxn[NADIR_MAX_SURFACES][3];
+    /** per wheel: 1 / J_n */
+    double wheel_inv_j[NADIR_MAX_WHEELS];
 } nadir_prop_t;
 
 /**

@@ -61,6 +61,19 @@ typedef struct {
 #define NADIR_ORBIT_PRE_WORK 24
 
 /**
+ * Working memory of one gravity-field evaluation: three orders of the
+ * recursion (Vbar, Wbar) and the sums, so that the orbit integrator can
+ * run an evaluation a few orders per call (src/core/gravity.c).
+ */
+typedef struct {
+    double v[3][NADIR_MAX_GRAVITY_DEGREE + 2];
+    double w[3][NADIR_MAX_GRAVITY_DEGREE + 2];
+    double x, y, z, rn, xt, yt, zt, rho2, rr;
+    double ax, ay, az, u;
+    int32_t degree, order, m, want_u;
+} nadir_gravity_work_t;
+
+/**
  * Working memory of the orbit integrator and its slow-varying caches.
  * Part of the state so that everything a step needs is caller-owned; it is
  * zeroed by nadir_state_init and needs no other care: the propagator
@@ -102,6 +115,16 @@ typedef struct {
     double pre_q[3][3];            /**< ICRF->CIRS at pre_k */
     double pre_sun[6], pre_moon[6];/**< Sun and Moon at pre_k */
     double pre_work[NADIR_ORBIT_PRE_WORK]; /**< partial sums of the series */
+    /* the next node, evaluated a part per call ahead of its use: its
+     * predicted point, its environment and its acceleration */
+    uint32_t pend;                 /**< 0 none, 1 field, 2 other forces, 3 done */
+    int32_t pend_err;              /**< first error of its evaluation */
+    uint32_t pend_flags;           /**< flags raised by its evaluation */
+    uint32_t pend_have_rho;
+    double pend_r_m[3], pend_v_m_s[3], pend_a_m_s2[3];
+    double pend_rot[3][3];         /**< ICRF -> ITRS */
+    double pend_w[3], pend_sun[3], pend_moon[3], pend_rho;
+    nadir_gravity_work_t gwork;    /**< its gravity field, in parts */
     /* the environment at the two nodes (index 0: the older), for the
      * attitude torques between them (valid bits: 1 Sun and Earth rotation,
      * 2 density) */

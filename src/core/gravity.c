@@ -10,6 +10,7 @@
 #include "nadir/vecmath.h"
 
 #include "gravity_egm.h"
+#include "gravity_impl.h"
 #include "gravity_factors.h"
 
 #if NADIR_MAX_GRAVITY_DEGREE > GRAVITY_FACTOR_DEGREE
@@ -301,20 +302,13 @@ static double potential_order(const nadir_gravity_model_t *model, int degree,
     return u;
 }
 
-nadir_status_t nadir_gravity_accel_field(const nadir_gravity_model_t *model,
-                                         int degree, int order,
-                                         const double r_itrs_m[3],
-                                         double a_itrs_m_s2[3],
-                                         double *u_m2_s2)
+nadir_status_t nadir_gravity_work_begin(nadir_gravity_work_t *g,
+                                        const nadir_gravity_model_t *model, int degree,
+                                        int order, const double r_itrs_m[3], int want_u)
 {
-    /* Three orders (m-1, m, m+1) of Vbar and Wbar, used in rotation. */
-    double vbuf[3][COL_LEN];
-    double wbuf[3][COL_LEN];
-    double x, y, z, rn, gm, radius, q, xt, yt, zt, rr, rho2, g, gc, u;
-    sums_t acc;
-    int m;
+    double gm, radius, rn;
 
-    if (model == NULL || r_itrs_m == NULL || a_itrs_m_s2 == NULL) {
+    if (model == NULL || r_itrs_m == NULL) {
         return NADIR_EINVAL;
     }
     gm = model->gm_m3_s2;
@@ -333,58 +327,104 @@ nadir_status_t nadir_gravity_accel_field(const nadir_gravity_model_t *model,
         rn > NADIR_GRAVITY_MAX_R_M) {
         return NADIR_ERANGE;
     }
-    x = r_itrs_m[0];
-    y = r_itrs_m[1];
-    z = r_itrs_m[2];
+    g->x = r_itrs_m[0];
+    g->y = r_itrs_m[1];
+    g->z = r_itrs_m[2];
+    g->rn = rn;
+    g->degree = degree;
+    g->order = order;
+    g->want_u = want_u;
 
     /* Scaled coordinates of the recursion (Montenbruck & Gill 3.30-3.31). */
-    rr = radius / rn;
-    q = rr / rn;
-    xt = x * q;
-    yt = y * q;
-    zt = z * q;
-    rho2 = rr * rr;
+    g->rr = radius / rn;
+    g->xt = g->x * (g->rr / rn);
+    g->yt = g->y * (g->rr / rn);
+    g->zt = g->z * (g->rr / rn);
+    g->rho2 = g->rr * g->rr;
 
     /* Order 0 from Vbar_00 = R/r, Wbar_00 = 0; order 1 from the sectoral
      * Vbar_11 = sqrt(3) xt Vbar_00, Wbar_11 = sqrt(3) yt Vbar_00, built
      * while the order-0 terms are summed. */
-    fill_order(0, degree + 1, zt, rho2, rr, 0.0, vbuf[0], wbuf[0]);
-    acc.ax = 0.0;
-    acc.ay = 0.0;
-    acc.az = 0.0;
-    add_order0(model, degree, zt, rho2, gravity_sect[1] * xt * rr,
-               gravity_sect[1] * yt * rr, vbuf[0], vbuf[1], wbuf[1], &acc);
-    u = 0.0;
-    if (u_m2_s2 != NULL) {
-        u += potential_order(model, degree, 0, vbuf[0], wbuf[0]);
+    {
+        sums_t acc = {0.0, 0.0, 0.0};
+        fill_order(0, degree + 1, g->zt, g->rho2, g->rr, 0.0, g->v[0], g->w[0]);
+        add_order0(model, degree, g->zt, g->rho2, gravity_sect[1] * g->xt * g->rr,
+                   gravity_sect[1] * g->yt * g->rr, g->v[0], g->v[1], g->w[1], &acc);
+        g->ax = acc.ax;
+        g->ay = acc.ay;
+        g->az = acc.az;
     }
+    g->u = 0.0;
+    if (want_u) {
+        g->u += potential_order(model, degree, 0, g->v[0], g->w[0]);
+    }
+    g->m = 1;
+    return NADIR_OK;
+}
 
-    /* Loop bound: order <= NADIR_MAX_GRAVITY_DEGREE. */
-    for (m = 1; m <= order; m++) {
-        const double *v0 = vbuf[m % 3];
-        const double *w0 = wbuf[m % 3];
+int nadir_gravity_work_run(nadir_gravity_work_t *g, const nadir_gravity_model_t *model,
+                           int orders)
+{
+    int k;
+    for (k = 0; k < orders && g->m <= g->order; k++) { /* bound: NADIR_MAX_GRAVITY_DEGREE */
+        int m = g->m;
+        const double *v0 = g->v[m % 3];
+        const double *w0 = g->w[m % 3];
+        sums_t acc;
         /* Sectoral step (M&G eq. 3.30), normalised by
          * N_kk / N_{k-1,k-1} (2k-1) = sqrt((2k+1)/(2k)) for k = m+1 >= 2. */
         double f = gravity_sect[m + 1];
-        double vkk = f * (xt * v0[m] - yt * w0[m]);
-        double wkk = f * (xt * w0[m] + yt * v0[m]);
-        add_order(model, degree, m, zt, rho2, vkk, wkk, vbuf[(m - 1) % 3],
-                  wbuf[(m - 1) % 3], v0, w0, vbuf[(m + 1) % 3],
-                  wbuf[(m + 1) % 3], &acc);
-        if (u_m2_s2 != NULL) {
-            u += potential_order(model, degree, m, v0, w0);
+        double vkk = f * (g->xt * v0[m] - g->yt * w0[m]);
+        double wkk = f * (g->xt * w0[m] + g->yt * v0[m]);
+        acc.ax = g->ax;
+        acc.ay = g->ay;
+        acc.az = g->az;
+        add_order(model, g->degree, m, g->zt, g->rho2, vkk, wkk, g->v[(m - 1) % 3],
+                  g->w[(m - 1) % 3], v0, w0, g->v[(m + 1) % 3], g->w[(m + 1) % 3], &acc);
+        g->ax = acc.ax;
+        g->ay = acc.ay;
+        g->az = acc.az;
+        if (g->want_u) {
+            g->u += potential_order(model, g->degree, m, v0, w0);
         }
+        g->m = m + 1;
     }
+    return g->m > g->order;
+}
 
+void nadir_gravity_work_finish(const nadir_gravity_work_t *g,
+                               const nadir_gravity_model_t *model, double a_itrs_m_s2[3],
+                               double *u_m2_s2)
+{
     /* Central term apart, added last: -GM Cbar_00 r / r^3. */
-    g = gm / (radius * radius);
-    gc = gm * model->c[0] / (rn * rn);
-    a_itrs_m_s2[0] = g * acc.ax - gc * (x / rn);
-    a_itrs_m_s2[1] = g * acc.ay - gc * (y / rn);
-    a_itrs_m_s2[2] = g * acc.az - gc * (z / rn);
+    double gm = model->gm_m3_s2, radius = model->radius_m, rn = g->rn;
+    double gg = gm / (radius * radius);
+    double gc = gm * model->c[0] / (rn * rn);
+    a_itrs_m_s2[0] = gg * g->ax - gc * (g->x / rn);
+    a_itrs_m_s2[1] = gg * g->ay - gc * (g->y / rn);
+    a_itrs_m_s2[2] = gg * g->az - gc * (g->z / rn);
     if (u_m2_s2 != NULL) {
-        *u_m2_s2 = gm / radius * u + gm * model->c[0] / rn;
+        *u_m2_s2 = gm / radius * g->u + gm * model->c[0] / rn;
     }
+}
+
+nadir_status_t nadir_gravity_accel_field(const nadir_gravity_model_t *model,
+                                         int degree, int order,
+                                         const double r_itrs_m[3],
+                                         double a_itrs_m_s2[3],
+                                         double *u_m2_s2)
+{
+    nadir_gravity_work_t g;
+    nadir_status_t st;
+    if (a_itrs_m_s2 == NULL) {
+        return NADIR_EINVAL;
+    }
+    st = nadir_gravity_work_begin(&g, model, degree, order, r_itrs_m, u_m2_s2 != NULL);
+    if (st != NADIR_OK) {
+        return st;
+    }
+    (void)nadir_gravity_work_run(&g, model, NADIR_MAX_GRAVITY_DEGREE + 1);
+    nadir_gravity_work_finish(&g, model, a_itrs_m_s2, u_m2_s2);
     return NADIR_OK;
 }
 

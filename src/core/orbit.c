@@ -26,6 +26,7 @@
 #include "nadir/earth.h"
 #include "nadir/ephem.h"
 #include "nadir/vecmath.h"
+#include "gravity_impl.h"
 #include "series_impl.h"
 #include "vec_inline.h"
 
@@ -33,6 +34,11 @@
 #define GRID_NS ((int64_t)NADIR_ORBIT_CACHE_GRID_S * NS_PER_S)
 #define START_ANGLE_RAD 0.001
 #define NH NADIR_ORBIT_HISTORY
+/* Terms of the gravity field per call when the next node is evaluated
+ * ahead (8x8: one call, 36x36: fourteen). */
+#define NADIR_ORBIT_FIELD_TERMS 48
+/* All of them at once. */
+#define ALL_TERMS (NADIR_GRAVITY_NCOEF + 1)
 #include "compiler.h"
 #include "dopri5.h"
 
@@ -40,6 +46,7 @@
 typedef struct {
     const nadir_prop_t *p;
     nadir_orbit_mem_t *m;     /* caches; NULL: compute from scratch */
+    nadir_gravity_work_t *gw; /* working memory of the gravity field */
     nadir_time_t t0;          /* times are t0 + offset seconds */
     double tt1, tt2, ut1, ut2;
     int need_itrs, need_sun, need_moon;
@@ -197,9 +204,9 @@ static void grid_jd(int64_t k, double *j1, double *j2)
  * refresh comes before the last part (a few long calls per hour), the rest
  * is done then.
  */
-#define PRE_Q_PARTS 8
-#define PRE_MOON_PARTS 18
-#define PRE_EMB_PARTS 11
+#define PRE_Q_PARTS 12
+#define PRE_MOON_PARTS 28
+#define PRE_EMB_PARTS 16
 #define PRE_PARTS (PRE_Q_PARTS + PRE_MOON_PARTS + PRE_EMB_PARTS + 1)
 #define PRE_Q_ACC 0
 #define PRE_MOON_ACC (PRE_Q_ACC + NADIR_XYS_ACC)
@@ -439,15 +446,15 @@ static void third_body(double gm, const double s[3], const double r[3],
     nadir_vec3_axpy(a, -gm / (sn * sn * sn), s, a);
 }
 
-static void accel(fctx_t *c, env_t *e, const double r[3],
-                  const double v[3], double a[3])
+/* The gravity part of the acceleration (ICRF) at r (ri: ITRS).  The field
+ * runs on c->gw: the integrator's working memory in the state (no large
+ * frame on the step's path), or nadir_orbit_accel's own. */
+static nadir_status_t accel_gravity(fctx_t *c, env_t *e, const double r[3],
+                                    const double ri[3], double a[3])
 {
     const nadir_prop_cfg_t *cfg = &c->p->cfg;
-    double ri[3], ai[3];
+    double ai[3];
     nadir_status_t st = NADIR_OK;
-    if (c->need_itrs) {
-        nadir_mat3_mul_vec(e->r, r, ri);
-    }
     switch (cfg->gravity) {
     case NADIR_GRAVITY_NONE:
         a[0] = a[1] = a[2] = 0.0;
@@ -463,18 +470,34 @@ static void accel(fctx_t *c, env_t *e, const double r[3],
         nadir_mat3_tmul_vec(e->r, ai, a);
         break;
     case NADIR_GRAVITY_FIELD:
-        st = nadir_gravity_accel_field(&cfg->field, cfg->degree, cfg->degree, ri, ai, NULL);
+        if (c->gw == NULL) {
+            st = NADIR_EINVAL;       /* nadir_orbit_accel takes accel_scratch */
+            break;
+        }
+        st = nadir_gravity_work_begin(c->gw, &cfg->field, cfg->degree, cfg->degree, ri, 0);
+        if (st == NADIR_OK) {
+            (void)nadir_gravity_work_run(c->gw, &cfg->field, NADIR_MAX_GRAVITY_DEGREE + 1);
+            nadir_gravity_work_finish(c->gw, &cfg->field, ai, NULL);
+        }
         nadir_mat3_tmul_vec(e->r, ai, a);
         break;
     default:
         st = NADIR_EINVAL;
         break;
     }
-    fail(c, st);
     if (st != NADIR_OK) {
         a[0] = a[1] = a[2] = 0.0;
-        return;
     }
+    return st;
+}
+
+/* The rest of the acceleration at (r, v): drag, radiation pressure, third
+ * bodies, added to a. */
+static void accel_rest(fctx_t *c, env_t *e, const double r[3], const double v[3],
+                       const double ri[3], double a[3])
+{
+    const nadir_prop_cfg_t *cfg = &c->p->cfg;
+    nadir_status_t st;
     if (cfg->drag && cfg->area_m2 > 0.0) {
         double si[3], rho = 0.0, vr[3], wxr[3], vn;
         nadir_mat3_mul_vec(e->r, e->sun, si);
@@ -509,12 +532,29 @@ static void accel(fctx_t *c, env_t *e, const double r[3],
     }
 }
 
+static void accel(fctx_t *c, env_t *e, const double r[3],
+                  const double v[3], double a[3])
+{
+    double ri[3] = {0.0, 0.0, 0.0};
+    nadir_status_t st;
+    if (c->need_itrs) {
+        nadir_mat3_mul_vec(e->r, r, ri);
+    }
+    st = accel_gravity(c, e, r, ri, a);
+    fail(c, st);
+    if (st != NADIR_OK) {
+        return;
+    }
+    accel_rest(c, e, r, v, ri, a);
+}
+
 static void setup(fctx_t *c, const nadir_prop_t *p, nadir_orbit_mem_t *m,
                   nadir_time_t t0)
 {
     const nadir_prop_cfg_t *cfg = &p->cfg;
     c->p = p;
     c->m = m;
+    c->gw = (m != NULL) ? &m->gwork : NULL;
     c->t0 = t0;
     if (m != NULL && m->force_sig != p->force_sig) {
         /* another force model (or Earth orientation): nothing kept holds */
@@ -550,6 +590,40 @@ NADIR_NOINLINE static void accel_at(fctx_t *c, double off, const double r[3],
     accel(c, &e, r, v, a);
 }
 
+/* The field's terms on a working memory of this frame's own. */
+NADIR_NOINLINE static nadir_status_t field_scratch(const nadir_prop_cfg_t *cfg,
+                                                   const double ri[3], double ai[3])
+{
+    return nadir_gravity_accel_field(&cfg->field, cfg->degree, cfg->degree, ri, ai, NULL);
+}
+
+/* The acceleration at offset 0 without the integrator's memory
+ * (nadir_orbit_accel): as accel_at, with the field on field_scratch. */
+NADIR_NOINLINE static void accel_scratch(fctx_t *c, const double r[3], const double v[3],
+                                         double a[3])
+{
+    env_t e;
+    double ri[3] = {0.0, 0.0, 0.0}, ai[3];
+    nadir_status_t st;
+    env_at(c, 0.0, &e);
+    e.have_rho = 0;
+    if (c->need_itrs) {
+        nadir_mat3_mul_vec(e.r, r, ri);
+    }
+    if (c->p->cfg.gravity == NADIR_GRAVITY_FIELD) {
+        st = field_scratch(&c->p->cfg, ri, ai);
+        nadir_mat3_tmul_vec(e.r, ai, a);
+    } else {
+        st = accel_gravity(c, &e, r, ri, a);
+    }
+    fail(c, st);
+    if (st != NADIR_OK) {
+        a[0] = a[1] = a[2] = 0.0;
+        return;
+    }
+    accel_rest(c, &e, r, v, ri, a);
+}
+
 /* The central term alone (point mass of the model in use). */
 static void central(const nadir_prop_t *p, const double r[3], double a[3])
 {
@@ -575,7 +649,7 @@ nadir_status_t nadir_orbit_accel(const nadir_prop_t *p, nadir_time_t t,
     }
     setup(&c, p, NULL, t);
     if (c.err == NADIR_OK) {
-        accel_at(&c, 0.0, r_icrf_m, v_icrf_m_s, a);
+        accel_scratch(&c, r_icrf_m, v_icrf_m_s, a);
     }
     if (c.err != NADIR_OK) {
         return c.err;
@@ -789,34 +863,153 @@ NADIR_NOINLINE static void gj_start(fctx_t *c, nadir_orbit_mem_t *m, const doubl
     m->h_s = h;
     m->h_ns = h_ns;
     m->t_ns = c->t0.tt_ns;
+    m->pend = 0;
     memcpy(m->r_m, r0, sizeof m->r_m);
     memcpy(m->v_m_s, v0, sizeof m->v_m_s);
 }
 
-/* One step from the newest node to the next: predict, evaluate, correct,
- * evaluate.  The second evaluation recomputes only the central term at the
- * corrected position and keeps the perturbations (non-spherical gravity,
- * drag, radiation, third bodies) of the first: the two positions differ by
- * the corrector's change, ~1e-6 m in LEO at 60 s steps, which moves the
+/*
+ * One step from the newest node to the next: predict, evaluate, correct,
+ * evaluate, in phases that the caller may spread over several calls
+ * (the node's time is known as soon as the newest node is, and so is the
+ * predicted point):
+ *   gj_predict      P, and the environment at the new node (m->pend = 1)
+ *   gj_pend_work    the gravity field a few orders at a time (-> 2), then
+ *                   drag, radiation and third bodies (-> 3)
+ *   gj_correct      C, and the central term at the corrected point
+ * The second evaluation recomputes only the central term at the corrected
+ * position and keeps the perturbations (non-spherical gravity, drag,
+ * radiation, third bodies) of the first: the two positions differ by the
+ * corrector's change, ~1e-6 m in LEO at 60 s steps, which moves the
  * perturbations by |grad a_pert| * 1e-6 m ~ 1e-14 m/s^2.  The node before
- * becomes the older end of the interpolation interval. */
-NADIR_NOINLINE static void gj_step(fctx_t *c, nadir_orbit_mem_t *m)
+ * becomes the older end of the interpolation interval.  Errors and flags
+ * of the phases are kept with the node and reported by the call that
+ * corrects it, so a result never depends on how the phases were spread.
+ */
+static void env_keep(nadir_orbit_mem_t *m, const env_t *e)
 {
-    double h = m->h_s, tmp[3], fp[3], s1[3], s1c[3], pert[3], cen[3], r[3], v[3];
+    memcpy(m->pend_rot, e->r, sizeof m->pend_rot);
+    memcpy(m->pend_w, e->w_icrf, sizeof m->pend_w);
+    memcpy(m->pend_sun, e->sun, sizeof m->pend_sun);
+    memcpy(m->pend_moon, e->moon, sizeof m->pend_moon);
+    m->pend_rho = e->rho;
+    m->pend_have_rho = (uint32_t)e->have_rho;
+}
+
+static void env_back(const nadir_orbit_mem_t *m, env_t *e)
+{
+    memcpy(e->r, m->pend_rot, sizeof e->r);
+    memcpy(e->w_icrf, m->pend_w, sizeof e->w_icrf);
+    memcpy(e->sun, m->pend_sun, sizeof e->sun);
+    memcpy(e->moon, m->pend_moon, sizeof e->moon);
+    e->rho = m->pend_rho;
+    e->have_rho = (int)m->pend_have_rho;
+}
+
+/* Run fn's work with the node's own error and flags. */
+static void pend_enter(fctx_t *c, const nadir_orbit_mem_t *m, nadir_status_t *err,
+                       uint32_t *flags)
+{
+    *err = c->err;
+    *flags = c->flags;
+    c->err = (nadir_status_t)m->pend_err;
+    c->flags = m->pend_flags;
+}
+
+static void pend_leave(fctx_t *c, nadir_orbit_mem_t *m, nadir_status_t err, uint32_t flags)
+{
+    m->pend_err = (int32_t)c->err;
+    m->pend_flags = c->flags;
+    c->err = err;
+    c->flags = flags;
+}
+
+NADIR_NOINLINE static void gj_predict(fctx_t *c, nadir_orbit_mem_t *m)
+{
+    double h = m->h_s, tmp[3], ri[3];
     double off = (double)(m->t_ns + m->h_ns - c->t0.tt_ns) / (double)NS_PER_S;
+    nadir_status_t err;
+    uint32_t flags;
     env_t e;
-    int i;
+    m->pend_err = (int32_t)NADIR_OK;
+    m->pend_flags = 0;
+    pend_enter(c, m, &err, &flags);
     /* P: predict from the sums at n and f_{n-8..n} */
     weigh(gj_pos_pred, m->f, tmp);
-    nadir_vec3_axpy(m->s2, 1.0, tmp, r);
-    nadir_vec3_scale(r, h * h, r);
+    nadir_vec3_axpy(m->s2, 1.0, tmp, m->pend_r_m);
+    nadir_vec3_scale(m->pend_r_m, h * h, m->pend_r_m);
     weigh(gj_vel_pred, m->f, tmp);
-    nadir_vec3_axpy(m->s1, 1.0, tmp, v);
-    nadir_vec3_scale(v, h, v);
-    /* E: everything at the predicted point */
+    nadir_vec3_axpy(m->s1, 1.0, tmp, m->pend_v_m_s);
+    nadir_vec3_scale(m->pend_v_m_s, h, m->pend_v_m_s);
+    /* the environment at the new node */
     env_at(c, off, &e);
+    e.rho = 0.0;
     e.have_rho = 0;
-    accel(c, &e, r, v, fp);
+    env_keep(m, &e);
+    m->pend = 2;
+    if (c->p->cfg.gravity == NADIR_GRAVITY_FIELD && c->err == NADIR_OK) {
+        nadir_mat3_mul_vec(e.r, m->pend_r_m, ri);
+        fail(c, nadir_gravity_work_begin(&m->gwork, &c->p->cfg.field, c->p->cfg.degree,
+                                         c->p->cfg.degree, ri, 0));
+        m->pend = 1;
+    }
+    pend_leave(c, m, err, flags);
+}
+
+/* The next phase of the node's evaluation, up to about `terms` terms of
+ * the field; 1 when the acceleration is complete. */
+NADIR_NOINLINE static int gj_pend_work(fctx_t *c, nadir_orbit_mem_t *m, int terms)
+{
+    nadir_status_t err;
+    uint32_t flags;
+    pend_enter(c, m, &err, &flags);
+    if (m->pend == 1) {
+        /* whole orders until about `terms` terms of the field are in */
+        int n, done = c->err != NADIR_OK, left = terms;
+        for (n = 0; n <= NADIR_MAX_GRAVITY_DEGREE && !done && left > 0; n++) {
+            left -= m->gwork.degree - m->gwork.m + 1;
+            done = nadir_gravity_work_run(&m->gwork, &c->p->cfg.field, 1);
+        }
+        if (done) {
+            m->pend = 2;
+        }
+    } else if (m->pend == 2) {
+        const nadir_prop_cfg_t *cfg = &c->p->cfg;
+        double ri[3] = {0.0, 0.0, 0.0}, ai[3], *a = m->pend_a_m_s2;
+        env_t e;
+        env_back(m, &e);
+        if (c->need_itrs) {
+            nadir_mat3_mul_vec(e.r, m->pend_r_m, ri);
+        }
+        if (c->err != NADIR_OK) {
+            a[0] = a[1] = a[2] = 0.0;
+        } else if (cfg->gravity == NADIR_GRAVITY_FIELD) {
+            nadir_gravity_work_finish(&m->gwork, &cfg->field, ai, NULL);
+            nadir_mat3_tmul_vec(e.r, ai, a);
+            accel_rest(c, &e, m->pend_r_m, m->pend_v_m_s, ri, a);
+        } else {
+            nadir_status_t st = accel_gravity(c, &e, m->pend_r_m, ri, a);
+            fail(c, st);
+            if (st == NADIR_OK) {
+                accel_rest(c, &e, m->pend_r_m, m->pend_v_m_s, ri, a);
+            }
+        }
+        env_keep(m, &e);
+        m->pend = 3;
+    }
+    pend_leave(c, m, err, flags);
+    return m->pend == 3;
+}
+
+NADIR_NOINLINE static void gj_correct(fctx_t *c, nadir_orbit_mem_t *m)
+{
+    double h = m->h_s, tmp[3], fp[3], s1[3], s1c[3], pert[3], cen[3], r[3], v[3];
+    env_t e;
+    int i;
+    fail(c, (nadir_status_t)m->pend_err);
+    c->flags |= m->pend_flags;
+    memcpy(fp, m->pend_a_m_s2, sizeof fp);
+    memcpy(r, m->pend_r_m, sizeof r);
     central(c->p, r, cen);
     nadir_vec3_axpy(fp, -1.0, cen, pert);
     /* the newest node becomes the older end of the interval */
@@ -846,7 +1039,24 @@ NADIR_NOINLINE static void gj_step(fctx_t *c, nadir_orbit_mem_t *m)
     m->t_ns += m->h_ns;
     memcpy(m->r_m, r, sizeof r);
     memcpy(m->v_m_s, v, sizeof v);
+    env_back(m, &e);
     keep_node_env(c, m, &e, r);
+    m->pend = 0;
+}
+
+/* A whole step: the phases not yet done, then the correction. */
+static void gj_step(fctx_t *c, nadir_orbit_mem_t *m)
+{
+    int n;
+    if (m->pend == 0) {
+        gj_predict(c, m);
+    }
+    for (n = 0; n < 3; n++) {                     /* the field, the other forces */
+        if (gj_pend_work(c, m, ALL_TERMS)) {
+            break;
+        }
+    }
+    gj_correct(c, m);
 }
 
 /* Position, velocity and acceleration at t_ns in [tp_ns, t_ns] of the
@@ -988,10 +1198,25 @@ nadir_status_t nadir_orbit_advance(const nadir_prop_t *p,
     for (k = 0; k < need && c.err == NADIR_OK; k++) {   /* bound: NADIR_MAX_SUBSTEPS */
         gj_step(&c, mem);
     }
-    /* a part of the next cache grid point; a call that took an integrator
-     * step leaves it to the next call when most calls take none */
-    if (c.err == NADIR_OK && (need == 0 || mem->h_ns < 4 * (t1.tt_ns - t0.tt_ns))) {
-        pre_advance(&c, mem);
+    /* Work ahead, a part per call.  When most calls take no integrator
+     * step: a call that took one does nothing more; the others evaluate the
+     * next node (its prediction and environment, the field a few orders at
+     * a time, the other forces), then a part of the next cache grid point.
+     * When most calls take steps: a part of the grid point every call. */
+    if (c.err == NADIR_OK) {
+        if (mem->h_ns >= 4 * (t1.tt_ns - t0.tt_ns)) {
+            if (need == 0) {
+                if (mem->pend == 0) {
+                    gj_predict(&c, mem);
+                } else if (mem->pend < 3) {
+                    (void)gj_pend_work(&c, mem, NADIR_ORBIT_FIELD_TERMS);
+                } else {
+                    pre_advance(&c, mem);
+                }
+            }
+        } else {
+            pre_advance(&c, mem);
+        }
     }
     if (c.err != NADIR_OK) {
         mem->valid = 0;
@@ -1044,6 +1269,13 @@ nadir_status_t nadir_orbit_start(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
     }
     h_ns = plan_step(wmax, t1.tt_ns - t0.tt_ns, &capped);
     gj_start(&c, mem, r0, v0, h_ns, wmax);
+    /* the first node, evaluated up to its correction */
+    gj_predict(&c, mem);
+    for (n = 0; n < 3; n++) {                     /* the field, the other forces */
+        if (gj_pend_work(&c, mem, ALL_TERMS)) {
+            break;
+        }
+    }
     for (n = 0; n < PRE_PARTS && c.err == NADIR_OK; n++) {
         pre_advance(&c, mem);
     }

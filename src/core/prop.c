@@ -146,6 +146,9 @@ nadir_status_t nadir_prop_init(nadir_prop_t *p, const nadir_sc_t *sc,
     p->gm_central_m3_s2 = (cfg->gravity == NADIR_GRAVITY_FIELD)
                           ? cfg->field.gm_m3_s2 : cfg->gm_m3_s2;
     p->force_sig = nadir_orbit_force_sig(cfg);
+    for (n = 0; n < NADIR_MAX_WHEELS; n++) {
+        p->wheel_inv_j[n] = (n < sc->n_wheels) ? 1.0 / sc->wheels[n].inertia_kg_m2 : 0.0;
+    }
     for (n = 0; n < NADIR_MAX_SURFACES; n++) {
         double *k = p->surf_k[n];
         k[0] = k[1] = k[2] = k[3] = 0.0;
@@ -255,10 +258,10 @@ static void orbit_interp(const ctx_t *c, double tau, double r[3])
 
 /* ---- attitude --------------------------------------------------------- */
 
-static double wheel_rel_speed(const nadir_wheel_t *w, double h,
+static double wheel_rel_speed(const nadir_prop_t *p, size_t n, double h,
                               const double wb[3])
 {
-    return h / w->inertia_kg_m2 - nadir_vec3_dot(w->axis_body, wb);
+    return h * p->wheel_inv_j[n] - nadir_vec3_dot(p->sc.wheels[n].axis_body, wb);
 }
 
 static double friction(const nadir_wheel_t *w, double omega)
@@ -389,13 +392,13 @@ static void ext_torque(const ctx_t *c, double tau, double rm[3][3],
  * then exchange momentum between wheels and body without any truncation
  * error in H_I: the integrator conserves it to rounding, where integrating
  * w_B directly loses ~1e-14 of |H| per step while wheels accelerate. */
-static void att_rhs(const ctx_t *c, double tau, const double y[], double dy[])
+static void att_rhs_rate(const ctx_t *c, double tau, const double y[], double rm[3][3],
+                         const double wb[3], double dy[])
 {
     const nadir_sc_t *sc = &c->p->sc;
-    double tau_ext[3], rm[3][3], hb[3], wb[3];
+    double tau_ext[3];
     size_t n;
 
-    att_rate(c->p, y, rm, hb, wb);
     /* q_dot = 1/2 q (x) [w_B, 0]  (CONVENTIONS.md, seed §0.2) */
     dy[0] = 0.5 * (y[3] * wb[0] + y[1] * wb[2] - y[2] * wb[1]);
     dy[1] = 0.5 * (y[3] * wb[1] + y[2] * wb[0] - y[0] * wb[2]);
@@ -405,9 +408,16 @@ static void att_rhs(const ctx_t *c, double tau, const double y[], double dy[])
     nadir_mat3_tmul_vec(rm, tau_ext, dy + 4);
     for (n = 0; n < sc->n_wheels; n++) {          /* bound: NADIR_MAX_WHEELS */
         const nadir_wheel_t *w = &sc->wheels[n];
-        double om = wheel_rel_speed(w, y[7 + n], wb);
+        double om = wheel_rel_speed(c->p, n, y[7 + n], wb);
         dy[7 + n] = c->tau_m[n] - friction(w, om);
     }
+}
+
+static void att_rhs(const ctx_t *c, double tau, const double y[], double dy[])
+{
+    double rm[3][3], hb[3], wb[3];
+    att_rate(c->p, y, rm, hb, wb);
+    att_rhs_rate(c, tau, y, rm, wb, dy);
 }
 
 /* The seed's step 2 at the end of the step: solve
@@ -422,7 +432,7 @@ static void att_accel(const ctx_t *c, double tau, const double y[],
     ext_torque(c, tau, rm, rhs);
     for (n = 0; n < sc->n_wheels; n++) {          /* bound: NADIR_MAX_WHEELS */
         const nadir_wheel_t *w = &sc->wheels[n];
-        double hd = c->tau_m[n] - friction(w, wheel_rel_speed(w, y[7 + n], wb));
+        double hd = c->tau_m[n] - friction(w, wheel_rel_speed(c->p, n, y[7 + n], wb));
         nadir_vec3_axpy(rhs, -hd, w->axis_body, rhs);
     }
     nadir_vec3_cross(wb, hb, wxh);
@@ -431,7 +441,7 @@ static void att_accel(const ctx_t *c, double tau, const double y[],
 }
 
 NADIR_NOINLINE static void att_substep(const ctx_t *c, double tau0, double y[],
-                                      double h)
+                                      double h, double rm0[3][3], const double wb0[3])
 {
     double k[DOPRI_STAGES][NY], yt[NY];
     size_t i, ny = c->ny;
@@ -446,7 +456,11 @@ NADIR_NOINLINE static void att_substep(const ctx_t *c, double tau0, double y[],
                 yt[i] += a * k[j][i];
             }
         }
-        att_rhs(c, tau0 + dp_c[s] * h, yt, k[s]);
+        if (s == 0) {
+            att_rhs_rate(c, tau0, y, rm0, wb0, k[0]);   /* the rate of the start */
+        } else {
+            att_rhs(c, tau0 + dp_c[s] * h, yt, k[s]);
+        }
     }
     for (s = 0; s < DOPRI_STAGES; s++) {
         double b = h * dp_b[s];
@@ -615,27 +629,22 @@ NADIR_NOINLINE static void attitude_step(const nadir_prop_t *p, nadir_state_t *s
         c.pressure = ev->pressure;
     }
     nadir_quat_normalize(s->att[NADIR_FRAME_ICRF].q_frame_body, q0);
-    nadir_quat_to_body(q0, s->att[NADIR_FRAME_ICRF].w_rad_s, wb);
+    nadir_quat_to_dcm(q0, rm);
+    nadir_mat3_mul_vec(rm, s->att[NADIR_FRAME_ICRF].w_rad_s, wb);
     for (i = 0; i < 4; i++) {
         y[i] = q0[i];
     }
     {
         /* H_I = R^T (I' w_B + sum h_n a_n) */
-        double ip[3][3], hb[3];
-        int a, b;
-        for (a = 0; a < 3; a++) {
-            for (b = 0; b < 3; b++) {
-                ip[a][b] = p->inertia_rf_kg_m2[a][b];
-            }
-        }
-        nadir_mat3_mul_vec(ip, wb, hb);
+        double hb[3];
+        cmat_vec(p->inertia_rf_kg_m2, wb, hb);
         for (n = 0; n < nw; n++) {                /* bound: NADIR_MAX_WHEELS */
             const nadir_wheel_t *w = &p->sc.wheels[n];
             y[7 + n] = w->inertia_kg_m2
                        * (s->wheel_speed_rad_s[n] + nadir_vec3_dot(w->axis_body, wb));
             nadir_vec3_axpy(hb, y[7 + n], w->axis_body, hb);
         }
-        nadir_quat_to_source(q0, hb, y + 4);
+        nadir_mat3_tmul_vec(rm, hb, y + 4);
     }
     for (n = 0; n < nw; n++) {                    /* bound: NADIR_MAX_WHEELS */
         const nadir_wheel_t *w = &p->sc.wheels[n];
@@ -658,7 +667,7 @@ NADIR_NOINLINE static void attitude_step(const nadir_prop_t *p, nadir_state_t *s
          * further (CONVENTIONS.md). */
         for (n = 0; n < nw; n++) {                /* bound: NADIR_MAX_WHEELS */
             const nadir_wheel_t *w = &p->sc.wheels[n];
-            double om = wheel_rel_speed(w, y[7 + n], wsub);
+            double om = wheel_rel_speed(p, n, y[7 + n], wsub);
             c.tau_m[n] = cmd_tau[n];
             if ((om >= w->max_speed_rad_s && cmd_tau[n] > 0.0)
                 || (om <= -w->max_speed_rad_s && cmd_tau[n] < 0.0)) {
@@ -666,7 +675,7 @@ NADIR_NOINLINE static void attitude_step(const nadir_prop_t *p, nadir_state_t *s
                 flags |= NADIR_FLAG_WHEEL_SPEED_LIMIT;
             }
         }
-        att_substep(&c, hsub * (double)k, y, hsub);
+        att_substep(&c, hsub * (double)k, y, hsub, rs, wsub);
     }
     att_accel(&c, dt, y, wb, wdot);
     if (capped) {
@@ -686,7 +695,7 @@ NADIR_NOINLINE static void attitude_step(const nadir_prop_t *p, nadir_state_t *s
     nadir_mat3_tmul_vec(rm, wdot, s->att[NADIR_FRAME_ICRF].wdot_rad_s2);
     for (n = 0; n < nw; n++) {                    /* bound: NADIR_MAX_WHEELS */
         s->wheel_h_N_m_s[n] = y[7 + n];
-        s->wheel_speed_rad_s[n] = wheel_rel_speed(&p->sc.wheels[n], y[7 + n], wb);
+        s->wheel_speed_rad_s[n] = wheel_rel_speed(p, n, y[7 + n], wb);
         s->wheel_torque_N_m[n] = c.tau_m[n];
     }
     s->substeps = (uint32_t)nsub;
