@@ -204,7 +204,7 @@ static void grid_jd(int64_t k, double *j1, double *j2)
  * refresh comes before the last part (a few long calls per hour), the rest
  * is done then.
  */
-#define PRE_Q_PARTS 12
+#define PRE_Q_PARTS 20
 #define PRE_MOON_PARTS 28
 #define PRE_EMB_PARTS 16
 #define PRE_PARTS (PRE_Q_PARTS + PRE_MOON_PARTS + PRE_EMB_PARTS + 1)
