@@ -240,43 +240,46 @@ static void pre_part(fctx_t *c, nadir_orbit_mem_t *m)
     eph = (m->pre_what & 2u) != 0;
     if ((q_on && nadir_earth_centuries(j1, j2, &t) != NADIR_OK)
         || (eph && nadir_ephem_days(j1, j2, &d) != NADIR_OK)) {
-        m->pre_part = 0;
-        m->pre_k = INT64_MIN;
+        m->pre_part = 0;            /* abandoned: the refresh evaluates */
+        m->pre_what = 0u;
         return;
     }
     if (j < PRE_Q_PARTS) {
         if (q_on) {
             part_range(j, PRE_Q_PARTS, NADIR_XYS_TERMS, &k0, &k1);
-            nadir_earth_xys_part(t, k0, k1, m->pre_work + PRE_Q_ACC);
+            double *acc = &m->pre_work[PRE_Q_ACC];
+            nadir_earth_xys_part(t, k0, k1, acc);
         }
     } else if (j < PRE_Q_PARTS + PRE_MOON_PARTS) {
         if (eph) {
             part_range(j - PRE_Q_PARTS, PRE_MOON_PARTS, NADIR_MOON_TERMS, &k0, &k1);
-            nadir_ephem_moon_part(d, k0, k1, m->pre_work + PRE_MOON_ACC);
+            double *acc = &m->pre_work[PRE_MOON_ACC];
+            nadir_ephem_moon_part(d, k0, k1, acc);
         }
     } else if (j < PRE_PARTS - 1) {
         if (eph) {
             part_range(j - PRE_Q_PARTS - PRE_MOON_PARTS, PRE_EMB_PARTS, NADIR_EMB_TERMS,
                        &k0, &k1);
-            nadir_ephem_emb_part(d, k0, k1, m->pre_work + PRE_EMB_ACC);
+            double *acc = &m->pre_work[PRE_EMB_ACC];
+            nadir_ephem_emb_part(d, k0, k1, acc);
         }
     } else {
         if (q_on) {
             /* as nadir_earth_icrf_to_cirs: X + dX, Y + dY, s */
             double x, y, s;
-            nadir_earth_xys_finish(t, m->pre_work + PRE_Q_ACC, &x, &y, &s);
+            nadir_earth_xys_finish(t, &m->pre_work[PRE_Q_ACC], &x, &y, &s);
             if (nadir_earth_cirs_from_xys(x + c->p->cfg.eop.dx_rad, y + c->p->cfg.eop.dy_rad,
                                           s, m->pre_q) != NADIR_OK) {
                 m->pre_part = 0;
-                m->pre_k = INT64_MIN;
+                m->pre_what = 0u;
                 return;
             }
         }
         if (eph) {
-            nadir_ephem_moon_finish(d, m->pre_work + PRE_MOON_ACC, m->pre_moon,
-                                    m->pre_moon + 3);
-            nadir_ephem_sun_finish(m->pre_work + PRE_EMB_ACC, m->pre_moon, m->pre_moon + 3,
-                                   m->pre_sun, m->pre_sun + 3);
+            nadir_ephem_moon_finish(d, &m->pre_work[PRE_MOON_ACC], m->pre_moon,
+                                    &m->pre_moon[3]);
+            nadir_ephem_sun_finish(&m->pre_work[PRE_EMB_ACC], m->pre_moon, &m->pre_moon[3],
+                                   m->pre_sun, &m->pre_sun[3]);
             if ((m->pre_what & 4u) == 0u) {
                 memset(m->pre_moon, 0, sizeof m->pre_moon);
             }

@@ -513,11 +513,11 @@ static nadir_status_t check_env(const nadir_prop_t *p, const nadir_env_t *env)
 typedef struct {
     double density, pressure;
     double v_rel[3], sun[3];
-} env_t;
+} step_env_t;
 
 /* The environment given by the caller (or zeros when it comes from the
  * models, filled by env_from_models). */
-static void env_setup(const nadir_prop_t *p, const nadir_env_t *env, env_t *ev)
+static void env_setup(const nadir_prop_t *p, const nadir_env_t *env, step_env_t *ev)
 {
     int i;
     ev->density = 0.0;
@@ -546,7 +546,7 @@ static void env_setup(const nadir_prop_t *p, const nadir_env_t *env, env_t *ev)
 NADIR_NOINLINE static nadir_status_t env_from_models(const nadir_prop_t *p,
                                                      nadir_orbit_mem_t *mem, nadir_time_t t,
                                                      const double r[3], const double v[3],
-                                                     env_t *c, uint32_t *flags)
+                                                     step_env_t *c, uint32_t *flags)
 {
     nadir_orbit_envpt_t e;
     double d[3], wxr[3], flux = 0.0, nu = 0.0;
@@ -591,7 +591,7 @@ static int substeps_for(double w_norm, double dt, int *capped)
 /* Steps 1 to 3 of the seed for the attitude over one outer step, with the
  * orbit's end point already known, then the write-back of the state. */
 NADIR_NOINLINE static void attitude_step(const nadir_prop_t *p, nadir_state_t *s,
-                                         const env_t *ev, const nadir_cmd_t *cmd,
+                                         const step_env_t *ev, const nadir_cmd_t *cmd,
                                          double dt, nadir_time_t t1,
                                          const double r1[3], const double v1[3],
                                          const double a1[3], uint32_t flags)
@@ -710,7 +710,7 @@ nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
     /* Kept small: the orbit's path (down to the gravity field) and the
      * attitude's path (its Runge-Kutta stages) are separate calls, so the
      * worst-case stack is the deeper of the two, not their sum. */
-    env_t ev;
+    step_env_t ev;
     double dt, r1[3], v1[3], a1[3];
     nadir_time_t t1;
     uint32_t flags = 0;
