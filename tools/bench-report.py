@@ -87,7 +87,7 @@ def main():
           'that median ("node": an orbit-integrator step; "ahead": a part of the '
           'next node\'s forces, evaluated ahead; "prepare": a part of the '
           'next hourly grid point; "refresh": the hourly caches move; "start": the '
-          'integrator\'s start-up).')
+          'integrator\'s start-up by nadir_prop_start, before the loop).')
     print()
     kinds = ('node', 'ahead', 'prepare', 'refresh', 'start')
     print('| configuration | plain (median) | %s |' % ' | '.join(kinds))
@@ -107,7 +107,7 @@ def main():
     print('Steps that refresh the hourly caches (Earth orientation, Sun and Moon), '
           'timed: the largest of each configuration.')
     print()
-    print('| configuration | refresh steps | largest refresh ns | start step ns | '
+    print('| configuration | refresh steps | largest refresh ns | nadir_prop_start ns | '
           'steps > 3x median | limits reached |')
     print('|---|---:|---:|---:|---:|---:|')
     for r in rows:

@@ -41,8 +41,9 @@ typedef enum {
  *  table was used. */
 #define NADIR_FLAG_ATMOS_FLUX_CLAMP   UINT32_C(0x0010)
 /** Information, not a limit: the orbit integrator (re)started its history
- *  in this step (first step, a changed step length, or a state changed
- *  from outside). */
+ *  in this step (first step without nadir_prop_start, a state changed from
+ *  outside, another force model, or a step longer than NADIR_MAX_SUBSTEPS
+ *  integrator steps). */
 #define NADIR_FLAG_ORBIT_START        UINT32_C(0x0100)
 /** The flags that are limits: a step that raises one returns
  *  NADIR_LIMITED. */
