@@ -26,7 +26,7 @@
 typedef struct {
     const nadir_prop_t *p;
     double r0[3], v0[3], r1[3], v1[3];  /* orbit end points, ICRF */
-    double dt;                           /* outer step, s */
+    double dt, inv_dt;                   /* outer step, s, and 1 / dt */
     double vhat[3], sun[3];              /* unit vectors, ICRF */
     double q_aero;                       /* 1/2 rho |v_rel|^2, Pa (0: none) */
     double pressure;                     /* radiation pressure, Pa (0: none) */
@@ -244,7 +244,7 @@ nadir_status_t nadir_state_w_body(const nadir_state_t *s,
 /* Cubic Hermite position at time tau in [0, dt] of the outer step. */
 static void orbit_interp(const ctx_t *c, double tau, double r[3])
 {
-    double s = tau / c->dt;
+    double s = tau * c->inv_dt;
     double s2 = s * s, s3 = s2 * s;
     double h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
     double h10 = (s3 - 2.0 * s2 + s) * c->dt;
@@ -266,7 +266,7 @@ static double wheel_rel_speed(const nadir_prop_t *p, size_t n, double h,
 
 static double friction(const nadir_wheel_t *w, double omega)
 {
-    double sgn = (omega > 0.0) ? 1.0 : ((omega < 0.0) ? -1.0 : 0.0);
+    double sgn = (double)((omega > 0.0) - (omega < 0.0));
     return w->coulomb_N_m * sgn + w->viscous_N_m_s * omega;
 }
 
@@ -443,30 +443,38 @@ static void att_accel(const ctx_t *c, double tau, const double y[],
 NADIR_NOINLINE static void att_substep(const ctx_t *c, double tau0, double y[],
                                       double h, double rm0[3][3], const double wb0[3])
 {
-    double k[DOPRI_STAGES][NY], yt[NY];
+    /* The stages written out: one pass over y per stage, the coefficients
+     * as constants (b_2 = 0 is left out). */
+    double k[DOPRI_STAGES][NY], yt[NY] = {0.0};
     size_t i, ny = c->ny;
-    int s, j;
-    for (s = 0; s < DOPRI_STAGES; s++) {
-        for (i = 0; i < ny; i++) {                /* bound: NY */
-            yt[i] = y[i];
-        }
-        for (j = 0; j < s; j++) {
-            double a = h * dp_a[s][j];
-            for (i = 0; i < ny; i++) {            /* bound: NY */
-                yt[i] += a * k[j][i];
-            }
-        }
-        if (s == 0) {
-            att_rhs_rate(c, tau0, y, rm0, wb0, k[0]);   /* the rate of the start */
-        } else {
-            att_rhs(c, tau0 + dp_c[s] * h, yt, k[s]);
-        }
+    att_rhs_rate(c, tau0, y, rm0, wb0, k[0]);    /* the rate of the start */
+    for (i = 0; i < ny; i++) {                    /* bound: NY */
+        yt[i] = y[i] + h * (dp_a[1][0] * k[0][i]);
     }
-    for (s = 0; s < DOPRI_STAGES; s++) {
-        double b = h * dp_b[s];
-        for (i = 0; i < ny; i++) {                /* bound: NY */
-            y[i] += b * k[s][i];
-        }
+    att_rhs(c, tau0 + dp_c[1] * h, yt, k[1]);
+    for (i = 0; i < ny; i++) {                    /* bound: NY */
+        yt[i] = y[i] + h * (dp_a[2][0] * k[0][i] + dp_a[2][1] * k[1][i]);
+    }
+    att_rhs(c, tau0 + dp_c[2] * h, yt, k[2]);
+    for (i = 0; i < ny; i++) {                    /* bound: NY */
+        yt[i] = y[i] + h * (dp_a[3][0] * k[0][i] + dp_a[3][1] * k[1][i]
+                            + dp_a[3][2] * k[2][i]);
+    }
+    att_rhs(c, tau0 + dp_c[3] * h, yt, k[3]);
+    for (i = 0; i < ny; i++) {                    /* bound: NY */
+        yt[i] = y[i] + h * (dp_a[4][0] * k[0][i] + dp_a[4][1] * k[1][i]
+                            + dp_a[4][2] * k[2][i] + dp_a[4][3] * k[3][i]);
+    }
+    att_rhs(c, tau0 + dp_c[4] * h, yt, k[4]);
+    for (i = 0; i < ny; i++) {                    /* bound: NY */
+        yt[i] = y[i] + h * (dp_a[5][0] * k[0][i] + dp_a[5][1] * k[1][i]
+                            + dp_a[5][2] * k[2][i] + dp_a[5][3] * k[3][i]
+                            + dp_a[5][4] * k[4][i]);
+    }
+    att_rhs(c, tau0 + dp_c[5] * h, yt, k[5]);
+    for (i = 0; i < ny; i++) {                    /* bound: NY */
+        y[i] = y[i] + h * (dp_b[0] * k[0][i] + dp_b[2] * k[2][i] + dp_b[3] * k[3][i]
+                           + dp_b[4] * k[4][i] + dp_b[5] * k[5][i]);
     }
     /* Project back onto unit quaternions; keep the sign continuous. */
     {
@@ -604,6 +612,7 @@ NADIR_NOINLINE static void attitude_step(const nadir_prop_t *p, nadir_state_t *s
     /* ---- step 1: torques, wheel torques and momenta ---- */
     c.p = p;
     c.dt = dt;
+    c.inv_dt = 1.0 / dt;
     c.ny = 7 + nw;
     c.q_aero = 0.0;
     c.pressure = 0.0;
