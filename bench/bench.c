@@ -172,8 +172,51 @@ static double timer_cost_ns(void)
     return best;
 }
 
+static const char *const KINDS[] = {"plain", "node", "ahead", "prepare", "refresh", "start"};
+#define N_KINDS 6
+
+static int kind_index(const char *k)
+{
+    int i;
+    for (i = 0; i < N_KINDS; i++) {
+        if (strcmp(k, KINDS[i]) == 0) {
+            return i;
+        }
+    }
+    return 0;
+}
+
+/* Median, 99th percentile and maximum of the steps of each kind: by time,
+ * how much more a kind of step costs than a plain one, with the machine's
+ * interruptions left in the tail where they belong. */
+static void kind_stats(const char *cfg, const double *d, const unsigned char *kd, long n)
+{
+    double *v = malloc((size_t)n * sizeof *v);
+    int i;
+    long k, m;
+    if (v == NULL) {
+        return;
+    }
+    for (i = 0; i < N_KINDS; i++) {
+        m = 0;
+        for (k = 0; k < n; k++) {
+            if (kd[k] == (unsigned char)i) {
+                v[m++] = d[k];
+            }
+        }
+        if (m == 0) {
+            continue;
+        }
+        qsort(v, (size_t)m, sizeof *v, cmp_double);
+        printf("K cfg=%s kind=%s n=%ld median_ns=%.1f p99_ns=%.1f max_ns=%.1f\n", cfg,
+               KINDS[i], m, v[m / 2], v[(long)((double)m * 0.99)], v[m - 1]);
+    }
+    free(v);
+}
+
 static int time_cfg(const bcfg_t *c, long n, int full_stats)
 {
+    unsigned char *kd = NULL;
     static run_t r, r2;
     nadir_state_t before;
     nadir_cmd_t cmd;
@@ -199,7 +242,10 @@ static int time_cfg(const bcfg_t *c, long n, int full_stats)
     r2 = r;      /* the batch run repeats the same steps */
     if (full_stats) {
         d = malloc((size_t)n * sizeof *d);
-        if (d == NULL) {
+        kd = malloc((size_t)n);
+        if (d == NULL || kd == NULL) {
+            free(d);
+            free(kd);
             return -1;
         }
         for (k = 0; k < n; k++) {
@@ -211,6 +257,7 @@ static int time_cfg(const bcfg_t *c, long n, int full_stats)
             }
             t1 = now_ns();
             d[k] = t1 - t0;
+            kd[k] = (unsigned char)kind_index(kind_of(&before, &r.s));
             if (strcmp(kind_of(&before, &r.s), "refresh") == 0) {
                 nrefresh++;
                 if (d[k] > refresh_max) {
@@ -226,8 +273,12 @@ static int time_cfg(const bcfg_t *c, long n, int full_stats)
         if (k < n) {
             fprintf(stderr, "bench: %s: step %ld failed\n", c->name, k);
             free(d);
+            free(kd);
             return -1;
         }
+        kind_stats(c->name, d, kd, n);
+        free(kd);
+        kd = NULL;
     }
     t0 = now_ns();
     for (k = 0; k < n; k++) {

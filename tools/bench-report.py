@@ -31,7 +31,7 @@ def main():
     for line in open(machine):
         if line.startswith('M '):
             m.update(kv(line))
-    rows, sweeps, timer = [], [], None
+    rows, sweeps, timer, bykind = [], [], None, {}
     for line in open(times):
         if line.startswith('T '):
             timer = kv(line)
@@ -39,6 +39,9 @@ def main():
             rows.append(kv(line))
         elif line.startswith('S '):
             sweeps.append(kv(line))
+        elif line.startswith('K '):
+            d = kv(line)
+            bykind.setdefault(d['cfg'], {})[d['kind']] = d
     ir = {}
     for f in glob.glob(cgdir + '/callgrind.out.*'):
         label = summary = None
@@ -103,6 +106,30 @@ def main():
             v = [s for k, _, s in cg if k == kd]
             cells.append('%d (%.1fx)' % (max(v), max(v) / imed) if v else '-')
         print('| %s | %d | %s |' % (NAMES.get(r['cfg'], r['cfg']), imed, ' | '.join(cells)))
+    if bykind:
+        print()
+        print('Time by kind of step (the same 10^6 single steps, sorted by what they did): '
+              'median ns, and in brackets its ratio to the median plain step; the 99th '
+              'percentile and the maximum of each kind are the machine\'s as much as the '
+              'step\'s.')
+        print()
+        tk = ('plain', 'node', 'ahead', 'prepare', 'refresh')
+        print('| configuration | %s |' % ' | '.join(tk))
+        print('|---|%s' % ('---:|' * len(tk)))
+        for r in rows:
+            kk = bykind.get(r['cfg'], {})
+            if 'plain' not in kk:
+                continue
+            base = float(kk['plain']['median_ns'])
+            cells = []
+            for kd in tk:
+                if kd in kk:
+                    med = float(kk[kd]['median_ns'])
+                    cells.append('%.0f (%.1fx, n %s)' % (med, med / base, kk[kd]['n'])
+                                 if kd != 'plain' else '%.0f (n %s)' % (med, kk[kd]['n']))
+                else:
+                    cells.append('-')
+            print('| %s | %s |' % (NAMES.get(r['cfg'], r['cfg']), ' | '.join(cells)))
     print()
     print('Steps that refresh the hourly caches (Earth orientation, Sun and Moon), '
           'timed: the largest of each configuration.')
