@@ -55,11 +55,11 @@ FL_OUR_DIRS := $(wildcard src/core src/cli src/lcm src/fsw src/can sim/rw_emu si
 # A nested make (a sanitizer or cross build of the same tree) adds nothing.
 ifeq ($(FL_NESTED),)
 DEPS_SETS += flight
-TEST_EXTRA += $(FL)/t/headers $(FL)/t/stack $(FL)/t/cppcheck $(FL)/t/asan-core \
+TEST_EXTRA += $(FL)/t/headers $(FL)/t/stack $(FL)/t/memory $(FL)/t/cppcheck $(FL)/t/asan-core \
               $(FL)/t/fuzz-smoke $(FL)/t/soak-short $(FL)/t/qemu-aarch64
 endif
 
-.PHONY: check-headers cross qemu cppcheck misra asan fuzz fuzz-seeds soak bench \
+.PHONY: check-headers memory cross qemu cppcheck misra asan fuzz fuzz-seeds soak bench \
         fl-asan-core fl-a64 FORCE
 FORCE:
 
@@ -89,6 +89,13 @@ stack: $(FL_CI)
 $(FL)/t/stack: $(FL_CI) FORCE
 	$(call fl_wrap,sh tools/stack-report.sh $(FL)/ci)
 
+# The memory a caller provides: sizes of the caller-owned structures
+# against their budgets (tools/memory-report.sh).
+memory: $(FL)/t/memory
+	@$<
+$(FL)/t/memory: FORCE
+	$(call fl_wrap,env CC=$(CC) sh tools/memory-report.sh $(FL)/memory)
+
 # ---- 3. flight targets --------------------------------------------------
 # Each target: the core with the project's warnings and -Werror, the
 # call-graph files for its stack, and its symbols through check-purity.sh.
@@ -99,7 +106,7 @@ cross:
 	    AR=arm-none-eabi-ar CFLAGS="-O2 -g $(FL_M4F) -fcallgraph-info=su" $(FL)/m4f/libnadir.a
 	@$(MAKE) --no-print-directory FL_NESTED=1 B=$(FL)/a64 CC=$(FL_A64_CC) \
 	    AR=$(FL_A64_AR) CFLAGS="-O2 -g -fcallgraph-info=su" $(FL)/a64/libnadir.a
-	@sh tools/cross-report.sh $(FL)
+	@FL_M7="$(FL_M7)" FL_M4F="$(FL_M4F)" sh tools/cross-report.sh $(FL)
 
 # ---- the core's tests on aarch64 (qemu user mode) ------------------------
 fl-a64:

@@ -6,7 +6,8 @@
 #  2. its symbols through tools/check-purity.sh with that target's nm
 #     (the compiler's own run-time helpers allowed: __aeabi_*, soft-float);
 #  3. worst-case stack per entry point on that target
-#     (tools/stack-graph.py, budget STACK_BUDGET).
+#     (tools/stack-graph.py, budget STACK_BUDGET);
+#  4. the sizes of the caller-owned structures (tools/memory-report.sh).
 # Prints "N passed, N failed" over the three targets.
 set -u
 fl=${1:-build/flight}
@@ -36,9 +37,11 @@ sizes() { # sizes SIZE-TOOL LIB
 for t in m7 m4f a64; do
     lib=$fl/$t/libnadir.a
     case $t in
-        m7)  name="Cortex-M7, double-precision FPU (fpv5-d16, hard float)"; pre=arm-none-eabi- ;;
-        m4f) name="Cortex-M4F, single-precision FPU (fpv4-sp-d16; double in software)"; pre=arm-none-eabi- ;;
-        a64) name="aarch64-linux-gnu"; pre=aarch64-linux-gnu- ;;
+        m7)  name="Cortex-M7, double-precision FPU (fpv5-d16, hard float)"; pre=arm-none-eabi-
+             tflags=${FL_M7:-} ;;
+        m4f) name="Cortex-M4F, single-precision FPU (fpv4-sp-d16; double in software)"; pre=arm-none-eabi-
+             tflags=${FL_M4F:-} ;;
+        a64) name="aarch64-linux-gnu"; pre=aarch64-linux-gnu-; tflags= ;;
     esac
     echo "== $t: $name"
     if [ ! -f "$lib" ]; then
@@ -54,6 +57,10 @@ for t in m7 m4f a64; do
     out=$($PY tools/stack-graph.py --budget "${STACK_BUDGET:-4096}" \
               --extern-bytes "${STACK_EXTERN:-256}" --top 8 "$fl/$t/obj/core")
     echo "stack:"
+    echo "$out" | grep -vE '^[0-9]+ passed'
+    add "$(echo "$out" | tail -n 1)"
+    out=$(CC=${pre}gcc NM=${pre}nm CFLAGS_MEM=$tflags sh tools/memory-report.sh "$fl/$t/memory")
+    echo "memory:"
     echo "$out" | grep -vE '^[0-9]+ passed'
     add "$(echo "$out" | tail -n 1)"
     echo
