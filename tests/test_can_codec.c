@@ -128,7 +128,7 @@ static void test_layouts(void)
     m = msg_cmd(1, NADIR_RWBUS_MODE_TORQUE, 7, -0.001, 0.25);
     CHECK(round_trip(&m, &b, &f));
     {
-        const uint8_t want[8] = {0x02, 0x07, 0x18, 0xFC, 0xFF, 0xFF, 0xFA, 0x00};
+        const uint8_t want[8] = {0x02, 0x07, 0xC0, 0xBD, 0xF0, 0xFF, 0xFA, 0x00};
         CHECK_EQ_INT(f.id, 0x201);
         CHECK(memcmp(f.data, want, 8) == 0);
     }
@@ -188,7 +188,7 @@ static void test_edges(void)
     nadir_can_frame_t f;
     const double speeds[] = {-800.0, -799.9999, -1e-4, 0.0, 1e-4, 799.9999, 800.0};
     const double currents[] = {-20.0, -0.001, 0.0, 0.001, 20.0};
-    const double torques_cmd[] = {-0.3, -1e-6, 0.0, 1e-6, 0.3};
+    const double torques_cmd[] = {-0.3, -1e-9, 0.0, 1e-9, 0.3};
     const double timeouts[] = {0.001, 0.002, 1.0, 65.534, 65.535};
     const double temps[] = {-100.0, -0.01, 0.0, 0.01, 200.0};
     const double volts[] = {0.0, 0.001, 59.999, 60.0};
@@ -417,10 +417,10 @@ static void test_decode_rejects(void)
     REJECT(frame(0x201, 8, d), NADIR_RWBUS_REJ_RANGE);
     memcpy(d, ok_cmd, 8); d[0] = 1; d[2] = 0x01; d[3] = 0x12; d[4] = 0x7A;
     REJECT(frame(0x201, 8, d), NADIR_RWBUS_REJ_RANGE);         /* 800.0001 rad/s */
-    memcpy(d, ok_cmd, 8); d[0] = 2; d[2] = 0xE1; d[3] = 0x93; d[4] = 0x04;
-    REJECT(frame(0x201, 8, d), NADIR_RWBUS_REJ_RANGE);         /* 0.300001 N m */
-    memcpy(d, ok_cmd, 8); d[0] = 2; d[2] = 0x1F; d[3] = 0x6C; d[4] = 0xFB; d[5] = 0xFF;
-    REJECT(frame(0x201, 8, d), NADIR_RWBUS_REJ_RANGE);         /* -0.300001 N m */
+    memcpy(d, ok_cmd, 8); d[0] = 2; d[2] = 0x01; d[3] = 0xA3; d[4] = 0xE1; d[5] = 0x11;
+    REJECT(frame(0x201, 8, d), NADIR_RWBUS_REJ_RANGE);         /* 0.300000001 N m */
+    memcpy(d, ok_cmd, 8); d[0] = 2; d[2] = 0xFF; d[3] = 0x5C; d[4] = 0x1E; d[5] = 0xEE;
+    REJECT(frame(0x201, 8, d), NADIR_RWBUS_REJ_RANGE);         /* -0.300000001 N m */
     memcpy(d, ok_cmd, 8); d[0] = 0; d[2] = 1;                  /* idle, sp != 0 */
     REJECT(frame(0x201, 8, d), NADIR_RWBUS_REJ_RANGE);
     memcpy(d, ok_cmd, 8); d[0] = 3; d[5] = 0x80;               /* brake, sp != 0 */

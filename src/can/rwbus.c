@@ -15,7 +15,7 @@
 /* counts per physical unit (the inverse of the LSBs in rwbus.h) */
 static const double SPEED_PER = 1e4;      /* counts per rad/s */
 static const double CURRENT_PER = 1e3;    /* counts per A */
-static const double TORQUE_CMD_PER = 1e6; /* counts per N m */
+static const double TORQUE_CMD_PER = 1e9; /* counts per N m */
 static const double TORQUE_HK_PER = 1e5;  /* counts per N m */
 static const double TIMEOUT_PER = 1e3;    /* counts per s */
 static const double TEMP_PER = 1e2;       /* counts per degC */

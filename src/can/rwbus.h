@@ -115,8 +115,8 @@ typedef struct {
 #define NADIR_RWBUS_SPEED_MAX_RAW   8000000L  /**< |speed| <= 800 rad/s */
 #define NADIR_RWBUS_CURRENT_LSB     1e-3    /**< A per count (int16) */
 #define NADIR_RWBUS_CURRENT_MAX_RAW 20000L  /**< |current| <= 20 A */
-#define NADIR_RWBUS_TORQUE_CMD_LSB  1e-6    /**< N m per count, command (int32) */
-#define NADIR_RWBUS_TORQUE_CMD_MAX_RAW 300000L /**< |torque| <= 0.3 N m */
+#define NADIR_RWBUS_TORQUE_CMD_LSB  1e-9    /**< N m per count, command (int32) */
+#define NADIR_RWBUS_TORQUE_CMD_MAX_RAW 300000000L /**< |torque| <= 0.3 N m */
 #define NADIR_RWBUS_TORQUE_HK_LSB   1e-5    /**< N m per count, housekeeping (int16) */
 #define NADIR_RWBUS_TORQUE_HK_MAX_RAW 30000L  /**< |torque| <= 0.3 N m */
 #define NADIR_RWBUS_TIMEOUT_LSB     1e-3    /**< s per count (uint16) */

@@ -186,7 +186,7 @@ static int cmd_dbc(void)
         "FaultUndervolt"};
     unsigned n, b;
     char rw[8];
-    printf("VERSION \"nadir-rwbus 1\"\n\n\nNS_ :\n\tCM_\n\tBA_DEF_\n\tBA_\n"
+    printf("VERSION \"nadir-rwbus 2\"\n\n\nNS_ :\n\tCM_\n\tBA_DEF_\n\tBA_\n"
            "\tVAL_\n\tBA_DEF_DEF_\n\nBS_:\n\nBU_: Master");
     for (n = 1; n <= NADIR_RWBUS_NODE_MAX; n++) printf(" RW%u", n);
     printf("\n\n\n");
@@ -298,7 +298,7 @@ static int cmd_sample(void)
 {
     static const double speeds[] = {-800.0, -0.0001, 0.0, 123.4567, 800.0};
     static const double currents[] = {-20.0, -0.001, 0.0, 20.0};
-    static const double torques[] = {-0.3, -0.000001, 0.0, 0.001234, 0.3};
+    static const double torques[] = {-0.3, -0.000000001, 0.0, 0.001234567, 0.3};
     static const double timeouts[] = {0.001, 0.2, 65.535};
     static const double temps[] = {-100.0, -0.01, 25.5, 200.0};
     static const double volts[] = {0.0, 28.0, 60.0};
