@@ -9,6 +9,9 @@ set -u
 w=$1; shift
 CPPCHECK=${CPPCHECK:-cppcheck}
 doc=docs/flight-readiness.md
+# a fresh build directory: cppcheck's cache of an earlier tree can report
+# whole-program rules (8.5) from files as they were
+rm -rf "$w/build"
 mkdir -p "$w/build"
 "$CPPCHECK" -q --std=c99 --addon=misra --inline-suppr --cppcheck-build-dir="$w/build" \
     -Iinclude -D__GNUC__ --template='{file}:{line}: {id}' "$@" >"$w/findings.txt" 2>&1

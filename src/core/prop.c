@@ -266,7 +266,7 @@ static double wheel_rel_speed(const nadir_prop_t *p, size_t n, double h,
 
 static double friction(const nadir_wheel_t *w, double omega)
 {
-    double sgn = (double)((omega > 0.0) - (omega < 0.0));
+    double sgn = (omega > 0.0) ? 1.0 : ((omega < 0.0) ? -1.0 : 0.0);
     return w->coulomb_N_m * sgn + w->viscous_N_m_s * omega;
 }
 
@@ -445,8 +445,11 @@ NADIR_NOINLINE static void att_substep(const ctx_t *c, double tau0, double y[],
 {
     /* The stages written out: one pass over y per stage, the coefficients
      * as constants (b_2 = 0 is left out). */
-    double k[DOPRI_STAGES][NY], yt[NY] = {0.0};
+    double k[DOPRI_STAGES][NY], yt[NY];
     size_t i, ny = c->ny;
+    for (i = 0; i < NY; i++) {
+        yt[i] = 0.0;                              /* entries past ny: never read */
+    }
     att_rhs_rate(c, tau0, y, rm0, wb0, k[0]);    /* the rate of the start */
     for (i = 0; i < ny; i++) {                    /* bound: NY */
         yt[i] = y[i] + h * (dp_a[1][0] * k[0][i]);
