@@ -258,7 +258,7 @@ static int time_cfg(const bcfg_t *c, long n, int full_stats)
             t1 = now_ns();
             d[k] = t1 - t0;
             kd[k] = (unsigned char)kind_index(kind_of(&before, &r.s));
-            if (strcmp(kind_of(&before, &r.s), "refresh") == 0) {
+            if (strcmp(KINDS[kd[k]], "refresh") == 0) {
                 nrefresh++;
                 if (d[k] > refresh_max) {
                     refresh_max = d[k];
@@ -267,7 +267,7 @@ static int time_cfg(const bcfg_t *c, long n, int full_stats)
             if (d[k] > worst) {
                 worst = d[k];
                 worst_k = k;
-                worst_kind = kind_of(&before, &r.s);
+                worst_kind = KINDS[kd[k]];
             }
         }
         if (k < n) {

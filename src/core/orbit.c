@@ -449,6 +449,22 @@ static void third_body(double gm, const double s[3], const double r[3],
     nadir_vec3_axpy(a, -gm / (sn * sn * sn), s, a);
 }
 
+/* Harris-Priester density at ri (ITRS) with the Sun of e: NADIR_OK, or
+ * the density table's flux clamp raised as a flag (not an error), or the
+ * model's error for the caller to weigh. */
+static nadir_status_t density_at(fctx_t *c, env_t *e, const double ri[3], double *rho)
+{
+    double si[3];
+    nadir_status_t st;
+    nadir_mat3_mul_vec(e->r, e->sun, si);
+    st = nadir_atmos_hp_density_itrs(ri, si, c->p->cfg.hp_exponent, &c->p->cfg.atmos, rho);
+    if (st == NADIR_LIMITED) {
+        c->flags |= NADIR_FLAG_ATMOS_FLUX_CLAMP;
+        st = NADIR_OK;
+    }
+    return st;
+}
+
 /* The gravity part of the acceleration (ICRF) at r (ri: ITRS).  The field
  * runs on c->gw: the integrator's working memory in the state (no large
  * frame on the step's path), or nadir_orbit_accel's own. */
@@ -500,16 +516,9 @@ static void accel_rest(fctx_t *c, env_t *e, const double r[3], const double v[3]
                        const double ri[3], double a[3])
 {
     const nadir_prop_cfg_t *cfg = &c->p->cfg;
-    nadir_status_t st;
     if (cfg->drag && cfg->area_m2 > 0.0) {
-        double si[3], rho = 0.0, vr[3], wxr[3], vn;
-        nadir_mat3_mul_vec(e->r, e->sun, si);
-        st = nadir_atmos_hp_density_itrs(ri, si, cfg->hp_exponent, &cfg->atmos, &rho);
-        if (st == NADIR_LIMITED) {
-            c->flags |= NADIR_FLAG_ATMOS_FLUX_CLAMP;
-        } else {
-            fail(c, st);
-        }
+        double rho = 0.0, vr[3], wxr[3], vn;
+        fail(c, density_at(c, e, ri, &rho));
         e->rho = rho;
         e->have_rho = 1;
         nadir_vec3_cross(e->w_icrf, r, wxr);
@@ -695,17 +704,9 @@ nadir_status_t nadir_orbit_env(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
     env_at(&c, 0.0, &e);
     out->density_kg_m3 = 0.0;
     if (c.err == NADIR_OK && want_density) {
-        double ri[3], si[3];
-        nadir_status_t st;
+        double ri[3];
         nadir_mat3_mul_vec(e.r, r_icrf_m, ri);
-        nadir_mat3_mul_vec(e.r, e.sun, si);
-        st = nadir_atmos_hp_density_itrs(ri, si, p->cfg.hp_exponent, &p->cfg.atmos,
-                                         &out->density_kg_m3);
-        if (st == NADIR_LIMITED) {
-            c.flags |= NADIR_FLAG_ATMOS_FLUX_CLAMP;
-        } else {
-            fail(&c, st);
-        }
+        fail(&c, density_at(&c, &e, ri, &out->density_kg_m3));
     }
     if (c.err != NADIR_OK) {
         return c.err;
@@ -722,7 +723,7 @@ nadir_status_t nadir_orbit_env(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
 
 /* Fastest angular rate of the osculating two-body orbit, at pericentre:
  * w = mu^2 (1 + e)^2 / h^3 (h = |r x v|); radial motion: |v| / |r|. */
-static double max_rate(double gm, const double r[3], const double v[3])
+NADIR_NOINLINE static double max_rate(double gm, const double r[3], const double v[3])
 {
     double hv[3], h, rn = nadir_vec3_norm(r), ev[3], vxh[3], e;
     nadir_vec3_cross(r, v, hv);
@@ -793,18 +794,9 @@ static void keep_node_env(fctx_t *c, nadir_orbit_mem_t *m, env_t *e, const doubl
     memcpy(m->env_sun_m[0], m->env_sun_m[1], sizeof m->env_sun_m[0]);
     m->env_rho_kg_m3[0] = m->env_rho_kg_m3[1];
     if (bits != 0u && !e->have_rho && (c->p->cfg.torques & NADIR_TORQUE_AERO) != 0) {
-        double ri[3], si[3];
-        nadir_status_t st;
+        double ri[3];
         nadir_mat3_mul_vec(e->r, r, ri);
-        nadir_mat3_mul_vec(e->r, e->sun, si);
-        st = nadir_atmos_hp_density_itrs(ri, si, c->p->cfg.hp_exponent, &c->p->cfg.atmos,
-                                         &e->rho);
-        if (st == NADIR_LIMITED) {
-            c->flags |= NADIR_FLAG_ATMOS_FLUX_CLAMP;
-            e->have_rho = 1;
-        } else if (st == NADIR_OK) {
-            e->have_rho = 1;
-        }
+        e->have_rho = density_at(c, e, ri, &e->rho) == NADIR_OK;
     }
     if (bits != 0u) {
         memcpy(m->env_sun_m[1], e->sun, sizeof e->sun);
@@ -909,7 +901,8 @@ static void env_back(const nadir_orbit_mem_t *m, env_t *e)
     e->have_rho = (int)m->pend_have_rho;
 }
 
-/* Run fn's work with the node's own error and flags. */
+/* Around each phase: the call's error and flags aside, the node's own in
+ * their place (pend_leave swaps them back). */
 static void pend_enter(fctx_t *c, const nadir_orbit_mem_t *m, nadir_status_t *err,
                        uint32_t *flags)
 {
@@ -1047,8 +1040,8 @@ NADIR_NOINLINE static void gj_correct(fctx_t *c, nadir_orbit_mem_t *m)
     m->pend = 0;
 }
 
-/* A whole step: the phases not yet done, then the correction. */
-static void gj_step(fctx_t *c, nadir_orbit_mem_t *m)
+/* The phases of the next node's evaluation not yet done, all of them. */
+static void gj_pend_finish(fctx_t *c, nadir_orbit_mem_t *m)
 {
     int n;
     if (m->pend == 0) {
@@ -1059,6 +1052,12 @@ static void gj_step(fctx_t *c, nadir_orbit_mem_t *m)
             break;
         }
     }
+}
+
+/* A whole step: the phases not yet done, then the correction. */
+static void gj_step(fctx_t *c, nadir_orbit_mem_t *m)
+{
+    gj_pend_finish(c, m);
     gj_correct(c, m);
 }
 
@@ -1066,10 +1065,10 @@ static void gj_step(fctx_t *c, nadir_orbit_mem_t *m)
  * newest interval: the quintic Hermite polynomial through both nodes'
  * position, velocity and acceleration.  Its error is h^6 |r^(6)| / 46080
  * at most (r^(6) ~ n^6 r on a near-circular orbit of mean motion n):
- * 1e-8 m for a LEO at the default 17 s nodes; the velocity and the
+ * 1e-8 m for a 500 km LEO at 10 Hz calls (18 s nodes); the velocity and the
  * acceleration come from its derivatives. */
-NADIR_NOINLINE static void interp_node(const nadir_orbit_mem_t *m, int64_t t_ns, double r[3],
-                        double v[3], double a[3])
+NADIR_NOINLINE static void interp_node(const nadir_orbit_mem_t *m, int64_t t_ns,
+                                      double r[3], double v[3], double a[3])
 {
     double h = m->h_s, s, s2, s3, s4, s5, b[6], d[6], dd[6];
     int i;
@@ -1143,6 +1142,41 @@ static int64_t plan_step(double wmax, int64_t dt_ns, int *capped)
     return (int64_t)mult * dt_ns;
 }
 
+/* No orbit force at all: the orbit is a straight line, no integrator. */
+static int free_flight(const nadir_prop_t *p)
+{
+    return p->cfg.gravity == NADIR_GRAVITY_NONE && !p->cfg.srp && !p->cfg.drag
+           && p->cfg.third_body == 0;
+}
+
+/* Nodes beyond the newest one needed to reach t_ns (0 if it is behind). */
+static int64_t nodes_to(const nadir_orbit_mem_t *m, int64_t t_ns)
+{
+    int64_t span = t_ns - m->t_ns;
+    if (span <= 0) {
+        return 0;
+    }
+    return span / m->h_ns + ((span % m->h_ns != 0) ? 1 : 0);
+}
+
+/* Start the history at (c->t0, r0, v0) on a grid planned for calls of
+ * span_ns (NADIR_FLAG_ORBIT_START, and NADIR_FLAG_SUBSTEP_CAP if the plan
+ * was capped). */
+static inline nadir_status_t restart(fctx_t *c, nadir_orbit_mem_t *m, const double r0[3],
+                                     const double v0[3], int64_t span_ns)
+{
+    double wmax = max_rate(c->p->gm_central_m3_s2, r0, v0);
+    int64_t h_ns;
+    int capped = 0;
+    if (!isfinite(wmax)) {
+        return NADIR_ERANGE;     /* a state so extreme the rate overflows */
+    }
+    h_ns = plan_step(wmax, span_ns, &capped);
+    gj_start(c, m, r0, v0, h_ns, wmax);
+    c->flags |= NADIR_FLAG_ORBIT_START | (capped ? NADIR_FLAG_SUBSTEP_CAP : 0u);
+    return NADIR_OK;
+}
+
 nadir_status_t nadir_orbit_advance(const nadir_prop_t *p,
                                    nadir_orbit_mem_t *mem, nadir_time_t t0,
                                    const double r0[3], const double v0[3],
@@ -1154,9 +1188,8 @@ nadir_status_t nadir_orbit_advance(const nadir_prop_t *p,
     nadir_time_t t1;
     int64_t need = 0;
     int64_t k;
-    int cont, capped = 0;
-    if (p->cfg.gravity == NADIR_GRAVITY_NONE && !p->cfg.srp && !p->cfg.drag
-        && p->cfg.third_body == 0) {
+    int cont;
+    if (free_flight(p)) {
         nadir_vec3_axpy(r0, dt, v0, r1);
         memcpy(v1, v0, 3 * sizeof(double));
         a1[0] = a1[1] = a1[2] = 0.0;
@@ -1173,29 +1206,18 @@ nadir_status_t nadir_orbit_advance(const nadir_prop_t *p,
     cont = mem->valid && mem->force_sig == p->force_sig && mem->out_t_ns == t0.tt_ns
            && memcmp(mem->out_r_m, r0, sizeof mem->out_r_m) == 0
            && memcmp(mem->out_v_m_s, v0, sizeof mem->out_v_m_s) == 0;
-    if (cont && t1.tt_ns > mem->t_ns) {
-        /* nodes beyond the newest one that this call needs */
-        int64_t span = t1.tt_ns - mem->t_ns;
-        need = span / mem->h_ns + ((span % mem->h_ns != 0) ? 1 : 0);
-        if (need > (int64_t)NADIR_MAX_SUBSTEPS) {
-            cont = 0;
-        }
+    if (cont) {
+        need = nodes_to(mem, t1.tt_ns);
+        cont = need <= (int64_t)NADIR_MAX_SUBSTEPS;
     }
     if (!cont) {
-        double wmax = max_rate(p->gm_central_m3_s2, r0, v0);
-        int64_t h_ns, span = t1.tt_ns - t0.tt_ns;
-        if (!isfinite(wmax)) {
-            return NADIR_ERANGE;     /* a state so extreme the rate overflows */
+        nadir_status_t st = restart(&c, mem, r0, v0, t1.tt_ns - t0.tt_ns);
+        if (st != NADIR_OK) {
+            return st;
         }
-        h_ns = plan_step(wmax, span, &capped);
-        need = span / h_ns + ((span % h_ns != 0) ? 1 : 0);
+        need = nodes_to(mem, t1.tt_ns);
         if (need > (int64_t)NADIR_MAX_SUBSTEPS) {
             return NADIR_ERANGE;     /* cannot happen: plan_step caps it */
-        }
-        gj_start(&c, mem, r0, v0, h_ns, wmax);
-        c.flags |= NADIR_FLAG_ORBIT_START;
-        if (capped) {
-            c.flags |= NADIR_FLAG_SUBSTEP_CAP;
         }
     }
     for (k = 0; k < need && c.err == NADIR_OK; k++) {   /* bound: NADIR_MAX_SUBSTEPS */
@@ -1251,11 +1273,9 @@ nadir_status_t nadir_orbit_start(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
 {
     fctx_t c;
     nadir_time_t t1;
-    double wmax;
-    int64_t h_ns;
-    int capped = 0, n;
-    if (p->cfg.gravity == NADIR_GRAVITY_NONE && !p->cfg.srp && !p->cfg.drag
-        && p->cfg.third_body == 0) {
+    nadir_status_t st;
+    int n;
+    if (free_flight(p)) {
         mem->valid = 0;
         return NADIR_OK;
     }
@@ -1266,19 +1286,11 @@ nadir_status_t nadir_orbit_start(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
     if (c.err != NADIR_OK) {
         return c.err;
     }
-    wmax = max_rate(p->gm_central_m3_s2, r0, v0);
-    if (!isfinite(wmax)) {
-        return NADIR_ERANGE;
+    st = restart(&c, mem, r0, v0, t1.tt_ns - t0.tt_ns);
+    if (st != NADIR_OK) {
+        return st;
     }
-    h_ns = plan_step(wmax, t1.tt_ns - t0.tt_ns, &capped);
-    gj_start(&c, mem, r0, v0, h_ns, wmax);
-    /* the first node, evaluated up to its correction */
-    gj_predict(&c, mem);
-    for (n = 0; n < 3; n++) {                     /* the field, the other forces */
-        if (gj_pend_work(&c, mem, ALL_TERMS)) {
-            break;
-        }
-    }
+    gj_pend_finish(&c, mem);                      /* the first node, up to its correction */
     for (n = 0; n < PRE_PARTS && c.err == NADIR_OK; n++) {
         pre_advance(&c, mem);
     }
@@ -1293,7 +1305,7 @@ nadir_status_t nadir_orbit_start(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
     memcpy(mem->out_r_m, r0, sizeof mem->out_r_m);
     memcpy(mem->out_v_m_s, v0, sizeof mem->out_v_m_s);
     if (flags != NULL) {
-        *flags |= c.flags | NADIR_FLAG_ORBIT_START | (capped ? NADIR_FLAG_SUBSTEP_CAP : 0u);
+        *flags |= c.flags;
     }
     return NADIR_OK;
 }

@@ -499,6 +499,26 @@ static int finite_state(const nadir_state_t *s, size_t nw)
            && (nw == 0 || nadir_body_finite(s->wheel_speed_rad_s, nw));
 }
 
+/* The checks every call on a state makes first: p and s given, a finite
+ * positive step, a wheel count in range, a finite state. */
+static int call_ok(const nadir_prop_t *p, const nadir_state_t *s, double dt_s)
+{
+    return p != NULL && s != NULL && isfinite(dt_s) && dt_s > 0.0
+           && p->sc.n_wheels <= NADIR_MAX_WHEELS && finite_state(s, p->sc.n_wheels);
+}
+
+/* The epoch after a step of dt_s and the step's exact length in s (a step
+ * that rounds to 0 ns is refused). */
+static nadir_status_t step_end(const nadir_state_t *s, double dt_s, nadir_time_t *t1,
+                               double *dt)
+{
+    nadir_status_t st = nadir_time_add(s->t, dt_s, t1, dt);
+    if (st != NADIR_OK) {
+        return st;
+    }
+    return (*dt > 0.0) ? NADIR_OK : NADIR_EINVAL;
+}
+
 static nadir_status_t check_env(const nadir_prop_t *p, const nadir_env_t *env)
 {
     uint32_t tq = p->cfg.torques;
@@ -732,13 +752,10 @@ nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
     double sec;
 
     /* ---- checks: nothing is written before all pass ---- */
-    if (p == NULL || s == NULL || !isfinite(dt_s) || !(dt_s > 0.0)) {
+    if (!call_ok(p, s, dt_s)) {
         return NADIR_EINVAL;
     }
     nw = p->sc.n_wheels;
-    if (nw > NADIR_MAX_WHEELS || !finite_state(s, nw)) {
-        return NADIR_EINVAL;
-    }
     if (fabs(nadir_quat_norm(s->att[NADIR_FRAME_ICRF].q_frame_body) - 1.0) > QN_TOL) {
         return NADIR_EINVAL;
     }
@@ -755,12 +772,9 @@ nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
                         || (nw > 0 && !nadir_body_finite(cmd->wheel_torque_N_m, nw)))) {
         return NADIR_EINVAL;
     }
-    st = nadir_time_add(s->t, dt_s, &t1, &dt);
+    st = step_end(s, dt_s, &t1, &dt);
     if (st != NADIR_OK) {
         return st;
-    }
-    if (!(dt > 0.0)) {
-        return NADIR_EINVAL;
     }
     st = nadir_time_to_utc(t1, &day, &sec, &flags);
     if (st != NADIR_OK) {
@@ -799,22 +813,16 @@ nadir_status_t nadir_prop_start(const nadir_prop_t *p, nadir_state_t *s, double 
     nadir_time_t t1;
     uint32_t flags = 0;
     nadir_status_t st;
-    if (p == NULL || s == NULL || !isfinite(dt_s) || !(dt_s > 0.0)) {
-        return NADIR_EINVAL;
-    }
-    if (p->sc.n_wheels > NADIR_MAX_WHEELS || !finite_state(s, p->sc.n_wheels)) {
+    if (!call_ok(p, s, dt_s)) {
         return NADIR_EINVAL;
     }
     if (p->cfg.gravity != NADIR_GRAVITY_NONE
         && !(nadir_vec3_norm(s->pos[NADIR_FRAME_ICRF].r_m) > 0.0)) {
         return NADIR_EINVAL;
     }
-    st = nadir_time_add(s->t, dt_s, &t1, &dt);
+    st = step_end(s, dt_s, &t1, &dt);
     if (st != NADIR_OK) {
         return st;
-    }
-    if (!(dt > 0.0)) {
-        return NADIR_EINVAL;
     }
     st = nadir_orbit_start(p, &s->orbit, s->t, s->pos[NADIR_FRAME_ICRF].r_m,
                            s->pos[NADIR_FRAME_ICRF].v_m_s, dt, &flags);
