@@ -1,12 +1,18 @@
 # nadir - one build entry point.
 #
-#   make            build/libnadir.a and build/bin/nadir
+#   make            the library, build/libnadir.a, and every program and
+#                   library of the parts present (make all; the default)
+#   make help       these lines, from the Makefile and mk/*.mk
 #   make test       install what is missing (Debian, as root), build, run
 #                   every test; ends with "N passed, N failed"
 #   make run        the default scenario, results in build/run/
+#   make run-demo   without the LCM parts: nadir propagate of
+#                   sim/scenarios/default.scn into build/run/default.csv
 #   make check      purity of the core: no heap, no stdio, no writable globals
 #   make stack      worst-case stack per public entry point of the core
 #   make install    PREFIX=/usr/local DESTDIR=
+#   make deps       only the Debian packages the tests need (as root)
+#   make clean      remove build/
 #
 # Users may set CC, CFLAGS (optimisation, debug) and LDFLAGS; the warning
 # set below is not optional for nadir's own code.
@@ -21,7 +27,11 @@ B := build
 WARN := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow \
         -Wdouble-promotion -Wstrict-prototypes -Wmissing-prototypes \
         -Wcast-qual -Wvla -Wundef -Wwrite-strings -Werror
-NADIR_CFLAGS := $(WARN) $(CFLAGS) -Iinclude
+# every compile also writes the headers it read to a .d file beside its
+# output (-MMD -MP); those files are included at the end of this Makefile,
+# so that editing any header, public or private, rebuilds what read it
+DEPFLAGS := -MMD -MP
+NADIR_CFLAGS := $(WARN) $(CFLAGS) $(DEPFLAGS) -Iinclude
 
 CORE_SRC := $(sort $(wildcard src/core/*.c))
 CORE_OBJ := $(CORE_SRC:src/core/%.c=$(B)/obj/core/%.o)
@@ -39,9 +49,11 @@ ALL_EXTRA :=
 TEST_EXTRA :=
 DEPS_SETS := test
 RUN_TARGET := run-demo
+# `make` alone builds `all`, whatever rule mk/*.mk declares first
+.DEFAULT_GOAL := all
 -include $(sort $(wildcard mk/*.mk))
 
-.PHONY: all test check stack run run-demo deps install clean
+.PHONY: all help test check stack run run-demo deps install clean
 all: $(B)/libnadir.a $(B)/bin/nadir $(ALL_EXTRA)
 
 $(B)/obj/core/%.o: src/core/%.c $(wildcard include/nadir/*.h) | $(B)/obj/core
@@ -66,6 +78,13 @@ $(B)/tests/%: tests/%.c tests/harness.h $(B)/libnadir_cli.a $(B)/libnadir.a | $(
 
 $(B)/obj/core $(B)/obj/cli $(B)/bin $(B)/tests:
 	mkdir -p $@
+
+# The "make TARGET" lines of the header comments of this file and mk/*.mk
+help:
+	@for f in Makefile $(sort $(wildcard mk/*.mk)); do \
+	    awk -v f="$$f" '!/^#/ { exit } /^#   make / { if (!n++) print f ":"; \
+	        p = 1; sub(/^# /, ""); print; next } p && /^#      / { sub(/^# /, ""); \
+	        print; next } { p = 0 }' "$$f"; done
 
 # Debian packages the tests need; installs them as root, else says how.
 deps:
@@ -100,3 +119,7 @@ install: all
 
 clean:
 	rm -rf $(B)
+
+# the headers each object and program read (DEPFLAGS above), from every
+# build under $(B)
+-include $(shell find $(B) -name '*.d' 2>/dev/null)

@@ -157,11 +157,11 @@ FL_FZ_CFLAGS := $(WARN) -O1 -g -fsanitize=fuzzer,address,undefined \
 FL_FZ_CORE := $(CORE_SRC:src/core/%.c=$(FL_FZ)/obj/core/%.o)
 $(FL_FZ)/obj/core/%.o: src/core/%.c $(wildcard include/nadir/*.h src/core/*.h)
 	@mkdir -p $(@D)
-	$(CLANG) $(FL_FZ_CFLAGS:-fsanitize=fuzzer,%=-fsanitize=fuzzer-no-link,%) -c $< -o $@
+	$(CLANG) $(FL_FZ_CFLAGS:-fsanitize=fuzzer,%=-fsanitize=fuzzer-no-link,%) $(DEPFLAGS) -c $< -o $@
 $(FL_FZ)/obj/cli/%.o: src/cli/%.c $(wildcard include/nadir/*.h src/cli/*.h)
 	@mkdir -p $(@D)
 	$(CLANG) $(FL_FZ_CFLAGS:-fsanitize=fuzzer,%=-fsanitize=fuzzer-no-link,%) \
-	    -D_POSIX_C_SOURCE=200809L -Isrc/cli -c $< -o $@
+	    -D_POSIX_C_SOURCE=200809L -Isrc/cli $(DEPFLAGS) -c $< -o $@
 FL_FUZZERS := $(FL_FZ)/fuzz_scenario $(FL_FZ)/fuzz_gfc
 $(FL_FZ)/fuzz_scenario: tests/fuzz/fuzz_scenario.c $(FL_FZ_CORE) $(CLI_SRC:src/cli/%.c=$(FL_FZ)/obj/cli/%.o)
 	$(CLANG) $(FL_FZ_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/cli \
@@ -191,13 +191,13 @@ FL_FZ_LCMGEN := $(FL_FZ)/obj/lcmgen/nadir_wheel_command_t.o $(FL_FZ)/obj/lcmgen/
 $(FL_FZ)/obj/lcmgen/%.o: $(FL_LCMGEN_STAMP)
 	@mkdir -p $(@D)
 	$(CLANG) -std=gnu99 -w -O1 -g -fsanitize=fuzzer-no-link,address,undefined \
-	    $$(pkg-config --cflags lcm) -c $(FL_LCMGEN_C)/$*.c -o $@
+	    $$(pkg-config --cflags lcm) $(DEPFLAGS) -c $(FL_LCMGEN_C)/$*.c -o $@
 $(FL_FZ)/obj/lcm/cmd_check.o: src/lcm/cmd_check.c $(FL_LCMGEN_STAMP) \
                               $(wildcard src/lcm/*.h src/fsw/*.h include/nadir/*.h)
 	@mkdir -p $(@D)
 	$(CLANG) $(FL_FZ_CFLAGS:-fsanitize=fuzzer,%=-fsanitize=fuzzer-no-link,%) \
 	    -D_POSIX_C_SOURCE=200809L -Isrc/lcm -Isrc/fsw -Isrc/cli -isystem $(FL_LCMGEN_C) \
-	    $$(pkg-config --cflags lcm) -c $< -o $@
+	    $$(pkg-config --cflags lcm) $(DEPFLAGS) -c $< -o $@
 $(FL_FZ)/fuzz_lcm_cmd: tests/fuzz/fuzz_lcm_cmd.c $(FL_FZ)/obj/lcm/cmd_check.o $(FL_FZ_LCMGEN)
 	$(CLANG) $(FL_FZ_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/lcm -Isrc/fsw -Isrc/cli \
 	    -isystem $(FL_LCMGEN_C) $$(pkg-config --cflags lcm) $^ -lm -o $@

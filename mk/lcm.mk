@@ -30,7 +30,7 @@ LCM_HAVE := $(shell pkg-config --exists lcm 2>/dev/null && command -v lcm-gen >/
               && command -v javac >/dev/null 2>&1 && echo yes)
 
 # generated C: its own flags (lcm-gen 1.3.1 output trips -Wpedantic etc.)
-LCMGEN_CFLAGS := -std=gnu99 $(CFLAGS) -w $(LCM_PKG_CFLAGS)
+LCMGEN_CFLAGS := -std=gnu99 $(CFLAGS) $(DEPFLAGS) -w $(LCM_PKG_CFLAGS)
 # ours: the project's warning set, POSIX, generated headers as system headers
 LCM_OWN_CFLAGS := $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/cli -Isrc/lcm \
                   -Isrc/fsw -Isrc/can -Isim/ctrl -Isim/run -isystem $(LCMGEN_C) $(LCM_PKG_CFLAGS)
