@@ -54,7 +54,7 @@ RUN_TARGET := run-demo
 -include $(sort $(wildcard mk/*.mk))
 
 .PHONY: all help test check stack run run-demo deps install clean
-all: $(B)/libnadir.a $(B)/bin/nadir $(ALL_EXTRA)
+all: $(B)/libnadir.a $(B)/bin/nadir $(B)/examples/propagate $(ALL_EXTRA)
 
 $(B)/obj/core/%.o: src/core/%.c $(wildcard include/nadir/*.h) | $(B)/obj/core
 	$(CC) $(NADIR_CFLAGS) -fstack-usage -c $< -o $@
@@ -72,11 +72,16 @@ $(B)/bin/nadir: src/cli/main.c $(B)/libnadir_cli.a $(B)/libnadir.a | $(B)/bin
 	$(CC) $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/cli $< \
 	    $(B)/libnadir_cli.a $(B)/libnadir.a $(LDFLAGS) -lm -o $@
 
+# the README's library example, as a user builds it: the public headers
+# and libnadir.a only (tests/test_example.sh runs it)
+$(B)/examples/%: examples/%.c $(B)/libnadir.a | $(B)/examples
+	$(CC) $(NADIR_CFLAGS) $< $(B)/libnadir.a $(LDFLAGS) -lm -o $@
+
 $(B)/tests/%: tests/%.c tests/harness.h $(B)/libnadir_cli.a $(B)/libnadir.a | $(B)/tests
 	$(CC) $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/cli -Itests $< \
 	    $(B)/libnadir_cli.a $(B)/libnadir.a $(LDFLAGS) -lm -o $@
 
-$(B)/obj/core $(B)/obj/cli $(B)/bin $(B)/tests:
+$(B)/obj/core $(B)/obj/cli $(B)/bin $(B)/tests $(B)/examples:
 	mkdir -p $@
 
 # The "make TARGET" lines of the header comments of this file and mk/*.mk
