@@ -1,7 +1,7 @@
 /*
  * test_frames.c - synchronisation across ICRF, GEOC, SELC, LVLH and TOPO
  * (nadir/frames.h): definitions checked directly (GEOC against the
- * Earth-orientation matrix, LVLH and TOPO against CONVENTIONS.md), rates
+ * Earth-orientation matrix, LVLH and TOPO against docs/conventions.md §4), rates
  * against finite differences of the frames along a propagated orbit,
  * round trips between every pair of frames, and every error return.
  */

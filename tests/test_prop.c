@@ -220,7 +220,7 @@ static void test_invariants(void)
                    speeds, 1, 1.0, 1.0);
 }
 
-/* LVLH from r, v per CONVENTIONS.md; returns q_icrf_lvlh. */
+/* LVLH from r, v per docs/conventions.md §4; returns q_icrf_lvlh. */
 static void lvlh_quat(const double r[3], const double v[3], double q[4])
 {
     double m[3][3], z[3], y[3], x[3], vh[3], rn = nadir_vec3_norm(r);

@@ -1,6 +1,6 @@
 /*
  * test_vecmath.c - vector, matrix and quaternion helpers against the
- * conventions of CONVENTIONS.md (scalar-last Hamilton quaternions; q of
+ * conventions of docs/conventions.md §3 (scalar-last Hamilton quaternions; q of
  * Body relative to Source rotates the Source axes into the Body axes).
  */
 #include <float.h>

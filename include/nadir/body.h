@@ -1,7 +1,7 @@
 /*
  * nadir/body.h - the spacecraft as a rigid body with reaction wheels and
- * flat surfaces, and the torques acting on it (seed §0.2,
- * CONVENTIONS.md "Rigid body with reaction wheels").
+ * flat surfaces, and the torques acting on it (COSMOS §0.2, restated in
+ * docs/algorithm.md §1.2; docs/conventions.md §6 and §7).
  *
  * The caller owns every struct.  A nadir_sc_t is checked once by
  * nadir_sc_check (or by nadir_prop_init, which calls it) and is then read
@@ -86,7 +86,7 @@ nadir_status_t nadir_sc_check(const nadir_sc_t *sc);
  * Returned: torque_body_N_m
  * Returns: NADIR_OK; NADIR_EINVAL (NULL, non-finite, gm <= 0, r = 0).
  * Reference: Hughes, Spacecraft Attitude Dynamics (1986), §8.2, eq. (8.2.7);
- *            seed §0.2 (tau_G); CONVENTIONS.md.
+ *            COSMOS §0.2 (tau_G); docs/conventions.md §7.
  */
 nadir_status_t nadir_torque_gravity_gradient(double gm_m3_s2,
                                              const double r_body_m[3],
@@ -105,8 +105,8 @@ nadir_status_t nadir_torque_gravity_gradient(double gm_m3_s2,
  *          negative density, sc invalid counts).
  * Notes:   per plate with cos(theta) = n . v-hat > 0:
  *          F = -1/2 rho cd A |v|^2 cos(theta) v-hat, tau = c x F
- *          (CONVENTIONS.md; plates are not shadowed by each other).
- * Reference: seed §0.2 (tau_A); Montenbruck & Gill, Satellite Orbits
+ *          (docs/conventions.md §7; plates do not shadow each other).
+ * Reference: COSMOS §0.2 (tau_A); Montenbruck & Gill, Satellite Orbits
  *          (2000), §3.5, eq. (3.97) for the plate drag law.
  */
 nadir_status_t nadir_torque_aero(const nadir_sc_t *sc, double density_kg_m3,
@@ -126,8 +126,8 @@ nadir_status_t nadir_torque_aero(const nadir_sc_t *sc, double density_kg_m3,
  *          sun_body not a unit vector).
  * Notes:   per plate with cos(Theta) = n . s > 0:
  *          F = -P A cos(Theta) [(1 - rho_s) s + 2 (rho_s cos(Theta)
- *              + rho_d / 3) n], tau = c x F (CONVENTIONS.md).
- * Reference: seed §0.2 (tau_R); Montenbruck & Gill (2000), §3.4, eq. (3.73);
+ *              + rho_d / 3) n], tau = c x F (docs/conventions.md §7).
+ * Reference: COSMOS §0.2 (tau_R); Montenbruck & Gill (2000), §3.4, eq. (3.73);
  *          Wertz, Spacecraft Attitude Determination and Control (1978),
  *          §17.2.
  */

@@ -31,7 +31,7 @@
 #endif
 
 /**
- * Largest rotation of the body frame in one sub-step, rad (seed §0.3:
+ * Largest rotation of the body frame in one sub-step, rad (COSMOS §0.3:
  * "an angular motion of the frame of no more than .01 radians").
  */
 #define NADIR_SUBSTEP_ANGLE_RAD 0.01

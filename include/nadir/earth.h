@@ -27,7 +27,7 @@
  * That is about the accuracy of IAU 2000A itself without the IERS
  * celestial pole offsets dX, dY (~0.2-0.3 mas), and far below the effect
  * of omitting UT1-UTC (up to 0.9 s = 13.5 arcsec) or polar motion
- * (~0.5 arcsec), which CONVENTIONS.md makes zero when not given.
+ * (~0.5 arcsec), which are zero when not given (docs/conventions.md §5).
  *
  * Cost.  The series have 165 luni-solar + 43 planetary nutation terms and
  * 16 s terms; each term's cos/sin is built by ~3 complex products from a

@@ -44,7 +44,7 @@ extern "C" {
 
 /** Astronomical unit, m (IAU 2012 Resolution B2). */
 #define NADIR_EPHEM_AU_M 149597870700.0
-/** Solar flux at 1 au, W/m^2 (CONVENTIONS.md; Kopp & Lean 2011, GRL 38). */
+/** Solar flux at 1 au, W/m^2 (Kopp & Lean 2011, GRL 38; docs/conventions.md). */
 #define NADIR_EPHEM_PHI0_W_M2 1361.0
 /** Radius of the Earth's disc in the shadow model: WGS84 a, m (NIMA TR8350.2). */
 #define NADIR_EPHEM_R_EARTH_M 6378137.0
@@ -224,7 +224,7 @@ nadir_status_t nadir_ephem_shadow(const double r_icrf_m[3],
  *   NADIR_ERANGE  the satellite within NADIR_EPHEM_R_SUN_M of the Sun's centre
  * Notes:
  *   Multiply by nadir_ephem_shadow's fraction for the flux that reaches
- *   the satellite.  PHI0 = NADIR_EPHEM_PHI0_W_M2 (CONVENTIONS.md).
+ *   the satellite.  PHI0 = NADIR_EPHEM_PHI0_W_M2 (docs/conventions.md §10).
  * Reference:
  *   G. Kopp, J. L. Lean, Geophys. Res. Lett. 38, L01706 (2011) (PHI0).
  */

@@ -1,11 +1,11 @@
 /*
- * nadir/frames.h - synchronising a state across the frames of the seed:
- * ICRF, GEOC, SELC, LVLH, TOPO (CONVENTIONS.md "Frames").
+ * nadir/frames.h - synchronising a state across the frames of COSMOS:
+ * ICRF, GEOC, SELC, LVLH, TOPO (docs/conventions.md §4).
  *
- * "Synchronising" a state (seed §0.1): one frame's part of nadir_state_t
- * (pos[f], att[f]) was set or updated; one call recomputes every other
- * frame's position, velocity, acceleration, attitude, rate and angular
- * acceleration from it, consistently.
+ * "Synchronising" a state (COSMOS §0.1, docs/algorithm.md §1.1): one
+ * frame's part of nadir_state_t (pos[f], att[f]) was set or updated; one
+ * call recomputes every other frame's position, velocity, acceleration,
+ * attitude, rate and angular acceleration from it, consistently.
  *
  * Each frame F is an origin o(t) (position, velocity, acceleration in ICRF
  * axes from the Earth's centre), a rotation M = icrf_to_F, and the frame's

@@ -1,6 +1,6 @@
 /*
  * nadir/geo.h - geodesy on the WGS84 ellipsoid and the local frames LVLH and
- * TOPO (CONVENTIONS.md "Frames").
+ * TOPO (docs/conventions.md §4).
  *
  * Geodetic coordinates are (lat_rad, lon_rad, h_m): geodetic latitude,
  * east longitude, height above the WGS84 ellipsoid along its normal.  ITRS
@@ -116,7 +116,7 @@ nadir_status_t nadir_geo_itrs_to_geodetic(const double r_itrs_m[3],
  *   Y = -h/|h| with h = r x v, so X lies in the orbit plane, along v for a
  *   circular orbit.  Proper orthogonal to rounding.
  * Reference:
- *   CONVENTIONS.md "Frames" (LVLH); seed document §0.1.
+ *   docs/conventions.md §4 (LVLH); COSMOS §0.1.
  */
 nadir_status_t nadir_geo_icrf_to_lvlh(const double r_icrf_m[3],
                                       const double v_icrf_m_s[3],
@@ -172,7 +172,7 @@ nadir_status_t nadir_geo_lvlh_rate(const double r_icrf_m[3],
  *   east = (-sin lon, cos lon, 0).  The rotation does not depend on the
  *   height.
  * Reference:
- *   CONVENTIONS.md "Frames" (TOPO); B. Hofmann-Wellenhof et al., GNSS,
+ *   docs/conventions.md §4 (TOPO); B. Hofmann-Wellenhof et al., GNSS,
  *   Springer 2008, eq. (2.35) (local level frame, axes reordered E, N, U).
  */
 nadir_status_t nadir_geo_itrs_to_topo(double lat_rad, double lon_rad,
@@ -212,7 +212,7 @@ nadir_status_t nadir_geo_topo_site(double lat_rad, double lon_rad,
  * Notes:
  *   Cannot fail; inputs are not checked.
  * Reference:
- *   CONVENTIONS.md "Frames".
+ *   docs/conventions.md §4.
  */
 void nadir_geo_icrf_to_topo(double icrf_to_itrs[3][3],
                             double itrs_to_topo[3][3],

@@ -4,8 +4,8 @@
  * NADIR_MAX_GRAVITY_DEGREE from fully normalised coefficients; the
  * compiled-in EGM2008 model; a line-by-line parser for ICGEM .gfc files.
  *
- * Positions and accelerations are Earth-fixed (ITRS, CONVENTIONS.md
- * "Frames"), m and m/s^2.  The potential U is positive, U = GM/r for a
+ * Positions and accelerations are Earth-fixed (ITRS, docs/conventions.md
+ * §4), m and m/s^2.  The potential U is positive, U = GM/r for a
  * point mass, and the acceleration is its gradient, a = grad U.
  *
  * The field is
@@ -238,7 +238,7 @@ nadir_status_t nadir_gravity_accel_field(const nadir_gravity_model_t *model,
  *   NADIR_ELIMIT  degree > NADIR_MAX_GRAVITY_DEGREE
  * Notes:
  *   Use the model's own GM with its coefficients (it differs from the
- *   WGS84 GM of CONVENTIONS.md in the 9th digit).  The coefficients are
+ *   WGS84 GM of docs/conventions.md §10 in the 9th digit).  The coefficients are
  *   the tide-free set: for the permanent tide add the zero-tide C20
  *   correction of IERS Conventions 2010, eq. (6.13), if wanted.  Source
  *   and generator: src/core/gravity_egm.h, tests/data/gravity/make_tables.py.

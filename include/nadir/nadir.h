@@ -1,5 +1,10 @@
 /*
  * nadir/nadir.h - everything public: include this one header.
+ *
+ * The algorithm is that of "Orbit and Attitude Propagation Algorithms",
+ * E. J. Pilger, 2015 (COSMOS), cited in these headers as "COSMOS §0.x";
+ * docs/algorithm.md restates it and says where nadir differs, and
+ * docs/conventions.md holds the frames, units, signs and formulas.
  */
 #ifndef NADIR_NADIR_H
 #define NADIR_NADIR_H

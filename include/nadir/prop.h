@@ -1,17 +1,17 @@
 /*
- * nadir/prop.h - the propagator: seed §0.3, attitude with reaction wheels
+ * nadir/prop.h - the propagator: COSMOS §0.3, attitude with reaction wheels
  * and environmental torques, integrated together with the orbit.
  *
  * One outer step of length dt (nadir_prop_step):
  *  1. torques and wheel torques/momenta from the current state, the
  *     environment and the command (motor torques clamped to their limits);
- *  2. the equation of motion (CONVENTIONS.md, exact, Body axes)
+ *  2. the equation of motion (docs/conventions.md §6, exact, Body axes)
  *       I' w_dot = tau_G + tau_A + tau_R + tau_C - sum hdot_n a_n - w x H,
  *       hdot_n = tau_m,n - tau_f,n,   H = I' w + sum h_n a_n,
  *     solved for the angular acceleration;
  *  3. q, w and the wheel momenta h_n integrated over n sub-steps,
  *       n = ceil(|w| dt / NADIR_SUBSTEP_ANGLE_RAD), 1 <= n <= NADIR_MAX_SUBSTEPS,
- *     so that no sub-step turns the body by more than 0.01 rad (seed).
+ *     so that no sub-step turns the body by more than 0.01 rad (COSMOS).
  *
  * Integrator: the fifth-order Runge-Kutta formula of Dormand & Prince
  * (J. Comp. Appl. Math. 6 (1980) 19-26, the 5th-order weights of RK5(4)7M)
@@ -24,7 +24,7 @@
  * per day; an explicit method has a fixed, countable cost (6 evaluations
  * per sub-step), unlike an implicit one.
  *
- * Difference from the seed: the seed evaluates the torques once per step
+ * Difference from COSMOS: COSMOS evaluates the torques once per step
  * and holds them.  Here every attitude-dependent torque (gravity gradient,
  * aerodynamic, radiation) is evaluated again at every stage of every
  * sub-step from the current attitude, and the gravity gradient also from
@@ -115,9 +115,9 @@ typedef enum {
 #define NADIR_THIRD_SUN  UINT32_C(0x1)
 #define NADIR_THIRD_MOON UINT32_C(0x2)
 
-/** GM of the Sun, m^3/s^2 (IAU 2009 / DE421, CONVENTIONS.md). */
+/** GM of the Sun, m^3/s^2 (IAU 2009 / DE421, docs/conventions.md §10). */
 #define NADIR_GM_SUN_M3_S2 1.32712440018e20
-/** GM of the Moon, m^3/s^2 (CONVENTIONS.md). */
+/** GM of the Moon, m^3/s^2 (docs/conventions.md §10). */
 #define NADIR_GM_MOON_M3_S2 4.9028e12
 
 /** Largest angle of orbital motion in one orbit-integrator step, rad
@@ -129,7 +129,7 @@ typedef enum {
 /** Grid of the Earth-orientation (Q) and Sun/Moon caches, s. */
 #define NADIR_ORBIT_CACHE_GRID_S 3600
 
-/** Earth-orientation inputs (CONVENTIONS.md "Time"): zero when unknown. */
+/** Earth-orientation inputs (docs/conventions.md §5): zero when unknown. */
 typedef struct {
     double dut1_s;   /**< UT1 - UTC, s, |dUT1| <= 2 */
     double xp_rad;   /**< polar motion x, rad, |xp| <= NADIR_EARTH_MAX_POLAR_RAD */
@@ -145,7 +145,7 @@ typedef struct {
 #define NADIR_TORQUE_CONTROL UINT32_C(0x8)  /**< commanded body torque */
 #define NADIR_TORQUE_ALL     UINT32_C(0xF)
 
-/** GM of the Earth, m^3/s^2 (WGS84 / IERS, CONVENTIONS.md). */
+/** GM of the Earth, m^3/s^2 (WGS84 / IERS, docs/conventions.md §10). */
 #define NADIR_GM_EARTH_M3_S2 3.986004418e14
 /** Speed of light, m/s (exact, SI). */
 #define NADIR_C_M_S 299792458.0

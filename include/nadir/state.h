@@ -1,12 +1,13 @@
 /*
- * nadir/state.h - the propagated state (seed §0.1).
+ * nadir/state.h - the propagated state (COSMOS §0.1, docs/algorithm.md §1.1).
  *
  * A state is a time, the object's position and velocity, and its attitude,
  * attitude rate and attitude acceleration, each kept in every supported
  * frame.  The attitude quaternion q of the Body relative to a Source frame
- * rotates the Source axes into the Body axes (scalar-last, CONVENTIONS.md);
- * the rate w and acceleration wdot of the Body relative to that Source are
- * expressed in Source coordinates, as the seed stores them:
+ * rotates the Source axes into the Body axes (scalar-last,
+ * docs/conventions.md §3); the rate w and acceleration wdot of the Body
+ * relative to that Source are expressed in Source coordinates, as COSMOS
+ * stores them:
  *   w_B = q* (x) [w, 0] (x) q.
  *
  * The propagator advances the ICRF parts (pos[NADIR_FRAME_ICRF],
@@ -26,7 +27,7 @@
 extern "C" {
 #endif
 
-/** Frames of the seed (CONVENTIONS.md "Frames"). */
+/** Frames of COSMOS (docs/conventions.md §4). */
 typedef enum {
     NADIR_FRAME_ICRF = 0, /**< ICRF (GCRS) axes, Earth centre */
     NADIR_FRAME_GEOC = 1, /**< ITRS axes at the epoch, Earth centre */

@@ -7,7 +7,7 @@
  * about +-292 years; the functions below accept UTC from 1972-01-01 (the
  * start of the leap-second system) to MJD NADIR_TIME_MJD_MAX.
  *
- * Scales (CONVENTIONS.md "Time"):
+ * Scales (docs/conventions.md §2):
  *   TT  = TAI + 32.184 s                     (exact, by definition)
  *   TAI = UTC + (TAI-UTC)                    (compiled-in leap-second table)
  *   UT1 = UTC + dUT1                         (Earth-orientation input)

@@ -1,7 +1,7 @@
 /*
  * nadir/vecmath.h - 3-vectors, 3x3 matrices and quaternions.
  *
- * Conventions (CONVENTIONS.md "Quaternions"): Hamilton algebra, stored
+ * Conventions (docs/conventions.md §3): Hamilton algebra, stored
  * scalar-last q = [x, y, z, w].  The quaternion q_s_b of a Body relative to
  * a Source frame rotates the Source axes into the Body axes:
  *   v_B = q* (x) [v_S, 0] (x) q   ==   v_B = R v_S,

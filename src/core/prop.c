@@ -385,7 +385,7 @@ static void ext_torque(const ctx_t *c, double tau, double rm[3][3],
  *
  * The integrated variables are the attitude, the total angular momentum
  * in ICRF, H_I = R^T (I' w_B + sum h_n a_n), and the wheels' absolute axial
- * momenta h_n.  This is the equation of motion of CONVENTIONS.md written
+ * momenta h_n.  This is the equation of motion of docs/conventions.md §6 written
  * for H_I: dH_I/dt = R^T tau_ext, because d/dt (R^T H_B) = R^T (H_B_dot +
  * w x H_B) and H_B_dot = tau_ext - w x H_B.  The rate follows from
  * w_B = I'^-1 (R H_I - sum h_n a_n).  Internal torques (motors, friction)
@@ -399,7 +399,7 @@ static void att_rhs_rate(const ctx_t *c, double tau, const double y[], double rm
     double tau_ext[3];
     size_t n;
 
-    /* q_dot = 1/2 q (x) [w_B, 0]  (CONVENTIONS.md, seed §0.2) */
+    /* q_dot = 1/2 q (x) [w_B, 0]  (docs/conventions.md §3, COSMOS §0.2) */
     dy[0] = 0.5 * (y[3] * wb[0] + y[1] * wb[2] - y[2] * wb[1]);
     dy[1] = 0.5 * (y[3] * wb[1] + y[2] * wb[0] - y[0] * wb[2]);
     dy[2] = 0.5 * (y[3] * wb[2] + y[0] * wb[1] - y[1] * wb[0]);
@@ -420,7 +420,7 @@ static void att_rhs(const ctx_t *c, double tau, const double y[], double dy[])
     att_rhs_rate(c, tau, y, rm, wb, dy);
 }
 
-/* The seed's step 2 at the end of the step: solve
+/* COSMOS's step 2 (docs/algorithm.md §1.3) at the end of the step: solve
  * I' w_dot = tau_ext - sum hdot_n a_n - w x H for w_dot (Body). */
 static void att_accel(const ctx_t *c, double tau, const double y[],
                       double wb[3], double wdot[3])
@@ -619,7 +619,7 @@ static int substeps_for(double w_norm, double dt, int *capped)
     return (int)want;
 }
 
-/* Steps 1 to 3 of the seed for the attitude over one outer step, with the
+/* Steps 1 to 3 of COSMOS for the attitude over one outer step, with the
  * orbit's end point already known, then the write-back of the state. */
 NADIR_NOINLINE static void attitude_step(const nadir_prop_t *p, nadir_state_t *s,
                                          const step_env_t *ev, const nadir_cmd_t *cmd,
@@ -696,7 +696,7 @@ NADIR_NOINLINE static void attitude_step(const nadir_prop_t *p, nadir_state_t *s
         double rs[3][3], hs[3], wsub[3];
         att_rate(p, y, rs, hs, wsub);
         /* A wheel at its speed limit delivers no torque that would drive it
-         * further (CONVENTIONS.md). */
+         * further (docs/conventions.md §6). */
         for (n = 0; n < nw; n++) {                /* bound: NADIR_MAX_WHEELS */
             const nadir_wheel_t *w = &p->sc.wheels[n];
             double om = wheel_rel_speed(p, n, y[7 + n], wsub);
@@ -802,7 +802,7 @@ nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
         s->orbit.valid = 0;
         return st;
     }
-    /* ---- the seed's three steps for the attitude, and the write-back ---- */
+    /* ---- COSMOS's three steps for the attitude, and the write-back ---- */
     attitude_step(p, s, &ev, cmd, dt, t1, r1, v1, a1, flags);
     return ((s->flags & NADIR_FLAGS_LIMITS) != 0) ? NADIR_LIMITED : NADIR_OK;
 }

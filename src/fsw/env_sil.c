@@ -11,7 +11,7 @@
 #include "nadir/geo.h"
 
 /* ICRF -> ITRS at the epoch t, and the Earth's angular velocity in ITRS
- * and ICRF.  UT1 = UTC, xp = yp = 0, dX = dY = 0 (CONVENTIONS.md). */
+ * and ICRF.  UT1 = UTC, xp = yp = 0, dX = dY = 0 (docs/conventions.md §5). */
 static int earth_at(nadir_time_t t, double icrf_to_itrs[3][3],
                     double w_itrs[3], double w_icrf[3])
 {

@@ -7,7 +7,7 @@
  * illuminated fraction); when the core offers its own environment, this
  * function is what changes.  Models:
  *   - Earth orientation: IAU 2006/2000A CIO-based ICRF -> ITRS
- *     (nadir/earth.h) with UT1 = UTC and no polar motion (CONVENTIONS.md:
+ *     (nadir/earth.h) with UT1 = UTC and no polar motion (docs/conventions.md §5:
  *     zero when not given);
  *   - Sun: nadir_ephem_sun (VSOP87 + lunar series), geocentric, TDB = TT;
  *   - shadow: conical Earth shadow (nadir_ephem_shadow, Earth only);

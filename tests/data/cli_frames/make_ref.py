@@ -17,10 +17,10 @@ For each `frames` case (a UTC MJD, optional dUT1, xp, yp, r/v and a site):
                     as R3(W) R1(90 deg - delta0) R3(90 deg + alpha0), d in TT days
   moon_icrf_m       DE421 geocentric Moon, TT taken as TDB
   sun_icrf_m        DE421 Sun - Earth, Earth = EMB - Moon / (1 + EMRAT), TT as TDB
-  icrf_to_lvlh      rows X, Y, Z of CONVENTIONS.md: Z = -r/|r|, Y = Z x v/|Z x v|,
-                    X = Y x Z (numpy)
+  icrf_to_lvlh      rows X, Y, Z of docs/conventions.md §4: Z = -r/|r|,
+                    Y = Z x v/|Z x v|, X = Y x Z (numpy)
   icrf_to_topo      rows east, north, up of the WGS84 normal at (lat, lon)
-                    (CONVENTIONS.md) times eraC2t06a
+                    (docs/conventions.md §4) times eraC2t06a
   site_icrf_m       eraC2t06a^T eraGd2gc(WGS84, lon, lat, h)
 For each `geodetic` case: eraGd2gc(WGS84, lon, lat, h).
 """
