@@ -11,6 +11,8 @@
 #    old time `make -q` must find it up to date.
 # Compiled at -O0 in the copy (the rules, not the code, are under test).
 set -u
+# a make that runs this script must not pass its flags and variables on
+unset MAKEFLAGS MFLAGS MAKELEVEL MAKEOVERRIDES
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 : >"$tmp/tally"
