@@ -45,7 +45,7 @@ LCM_LIB_OBJ := $(patsubst %.c,$(B)/obj/lcm/%.o,$(LCM_LIB_SRC))
 # the wheel-bus driver (mk/can.mk) is the fsw's can:IFACE backend
 LCM_LIBS := $(B)/libnadir_fsw.a $(B)/liblcmtypes.a $(B)/libnadir_cli.a \
             $(B)/libnadir_can.a $(B)/libnadir.a
-LCM_LDLIBS := $(LCM_PKG_LIBS) -lm
+LCM_LDLIBS := $(LCM_PKG_LIBS) -lsodium -lm
 
 LCM_BINS := $(B)/bin/nadir-fsw $(B)/bin/nadir-ctrl $(B)/bin/nadir-sil \
             $(B)/bin/nadir-sil-report

@@ -3,6 +3,8 @@
  */
 #include "ctrl.h"
 
+#include <sodium.h>
+
 #include <math.h>
 #include <string.h>
 
@@ -207,6 +209,19 @@ void ctrl_law_step(const ctrl_law_t *c, const ctrl_in_t *in, ctrl_out_t *out)
     }
 }
 
+void ctrl_new_session(ctrl_node_t *c)
+{
+    int64_t s = 0;
+    int guard;
+    for (guard = 0; guard < 64 && s == 0; guard++) {
+        uint64_t u;
+        randombytes_buf(&u, sizeof u);
+        s = (int64_t)(u & (uint64_t)INT64_MAX);
+    }
+    c->session = s != 0 ? s : 1;
+    c->seq = 0;
+}
+
 static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
 {
     ctrl_node_t *c = user;
@@ -233,12 +248,13 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     ctrl_law_step(&c->law, &in, &out);
 
     memset(&cmd, 0, sizeof cmd);
-    /* continue above whatever the flight module accepted last, so that a
-     * restarted controller is not rejected as stale */
-    if (m.cmd_seq > c->seq) {
-        c->seq = m.cmd_seq;
+    /* a session's seq runs 1, 2, ...; at its end (never in practice) a new
+     * session starts at 1, which the flight module takes as a restart */
+    if (c->seq >= INT64_MAX - 1) {
+        ctrl_new_session(c);
     }
     cmd.seq = ++c->seq;
+    cmd.session = c->session;
     cmd.state_seq = m.seq;
     cmd.n_wheels = (int8_t)c->law.n;
     for (k = 0; k < c->law.n; k++) {
@@ -247,6 +263,11 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     }
     cmd.timeout_s = c->law.timeout_s;
     cmd.utime = nadir_lcm_utime_now();
+    if (c->bc.keys.n > 0
+        && nadir_lcm_cmd_sign(&cmd, c->bc.keys.id[0], c->bc.keys.key[0]) != 0) {
+        c->n_sign_errors++;
+        return;
+    }
     len = nadir_wheel_command_t_encode(c->buf, 0, (int)sizeof c->buf, &cmd);
     if (len > 0 && lcm_publish(c->lcm, c->bc.chan_cmd, c->buf, (unsigned int)len) == 0) {
         c->n_cmds++;
@@ -273,7 +294,17 @@ int ctrl_node_init(ctrl_node_t *c, const sil_cfg_t *cfg,
     if (ctrl_law_init(&c->law, cfg, err) != 0) {
         return -1;
     }
+    if (bc->keys.n == 0 && !bc->insecure) {
+        fprintf(err, "nadir-ctrl: no command key: give --key-file [ID:]PATH (or "
+                     "--insecure to send unauthenticated commands)\n");
+        return -1;
+    }
+    if (nadir_auth_init() != 0) {
+        fprintf(err, "nadir-ctrl: libsodium failed to start\n");
+        return -1;
+    }
     c->bc = *bc;
+    ctrl_new_session(c);
     if (lcm != NULL) {
         c->lcm = lcm;
     } else {
@@ -297,6 +328,7 @@ int ctrl_node_init(ctrl_node_t *c, const sil_cfg_t *cfg,
 
 void ctrl_node_close(ctrl_node_t *c)
 {
+    nadir_keyring_wipe(&c->bc.keys);
     if (c->lcm == NULL) {
         return;
     }

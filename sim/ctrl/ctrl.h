@@ -87,7 +87,9 @@ typedef struct {
     int own_lcm;
     nadir_bridge_cfg_t bc;
     lcm_subscription_t *sub_state, *sub_event;
-    int64_t seq;               /**< of the last command sent */
+    int64_t session;           /**< random per start (randombytes_buf), > 0 */
+    int64_t seq;               /**< of the last command sent in the session */
+    int64_t n_sign_errors;     /**< commands not sent: the MAC failed */
     int64_t n_states, n_bad, n_cmds;
     int stop_seen;             /**< the flight module said STOP */
     double cpu_sum_s;
@@ -95,11 +97,16 @@ typedef struct {
 } ctrl_node_t;
 
 /** Start: use lcm (not owned) or create one from bc->url; subscribe to the
- *  state and event channels.  Returns 0 or -1. */
+ *  state and event channels; a fresh session.  Commands are signed with
+ *  the first key of bc->keys; with no key, bc->insecure must be set (then
+ *  key_id 0, no MAC).  Returns 0 or -1 (message on err). */
 int ctrl_node_init(ctrl_node_t *c, const sil_cfg_t *cfg,
                    const nadir_bridge_cfg_t *bc, lcm_t *lcm, FILE *err);
 
-/** Unsubscribe; destroy an owned lcm. */
+/** A new random session, seq restarting at 1 (docs/security.md). */
+void ctrl_new_session(ctrl_node_t *c);
+
+/** Unsubscribe; destroy an owned lcm; wipe the keys. */
 void ctrl_node_close(ctrl_node_t *c);
 
 #endif /* NADIR_SIM_CTRL_H */

@@ -16,6 +16,10 @@
  *                   then the traffic goes where that URL sends it).
  * Faster than real time, each state waits for its command (lockstep);
  * --realtime paces the flight module to the wall clock instead.
+ * Commands are authenticated (docs/security.md): each run makes a fresh
+ * random key in a private temporary directory (mode 0700, the key file
+ * 0600), hands its path (never the key) to both programs with --key-file,
+ * and removes it when the run ends, also on SIGINT/SIGTERM.
  */
 #include <errno.h>
 #include <limits.h>
@@ -30,6 +34,9 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <sodium.h>
+
+#include "cmd_auth.h"
 #include "ctrl.h"
 #include "fsw.h"
 #include "netns.h"
@@ -45,6 +52,54 @@ typedef struct {
 
 static sil_cfg_t g_cfg;
 static fsw_t g_fsw;
+
+/* the run's key: its directory and file, removed at the end or on a signal */
+static char g_key_dir[64];
+static char g_key_path[96];
+static volatile sig_atomic_t g_key_made;
+
+static void key_remove(void)
+{
+    if (g_key_made) {
+        (void)unlink(g_key_path);
+        (void)rmdir(g_key_dir);
+        g_key_made = 0;
+    }
+}
+
+static void on_signal(int sig)
+{
+    /* async-signal-safe: unlink, rmdir, _exit */
+    if (g_key_made) {
+        (void)unlink(g_key_path);
+        (void)rmdir(g_key_dir);
+    }
+    _exit(128 + sig);
+}
+
+static int key_make(void)
+{
+    struct sigaction sa;
+    memcpy(g_key_dir, "/tmp/nadir-sil-key-XXXXXX", sizeof "/tmp/nadir-sil-key-XXXXXX");
+    if (mkdtemp(g_key_dir) == NULL) {
+        fprintf(stderr, "nadir-sil: cannot make a key directory: %s\n", strerror(errno));
+        return -1;
+    }
+    snprintf(g_key_path, sizeof g_key_path, "%s/cmd.key", g_key_dir);
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    g_key_made = 1;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    if (nadir_key_file_create(g_key_path) != 0) {
+        fprintf(stderr, "nadir-sil: cannot write the run's key: %s\n", strerror(errno));
+        (void)rmdir(g_key_dir);
+        g_key_made = 0;
+        return -1;
+    }
+    return 0;
+}
 
 /* Writable copies of the strings of an argv, in the caller's buffer. */
 #define ARG_BUF 8192
@@ -242,6 +297,8 @@ static int run_processes(const opts_t *o, const char *url, const char *log)
     ca[nc++] = sdup(&b, "--url");
     ca[nc++] = sdup(&b, url);
     ca[nc++] = sdup(&b, "--ready");
+    ca[nc++] = sdup(&b, "--key-file");
+    ca[nc++] = sdup(&b, g_key_path);
     ca[nc] = NULL;
     fa[nf++] = fsw;
     fa[nf++] = sdup(&b, o->scn);
@@ -250,6 +307,8 @@ static int run_processes(const opts_t *o, const char *url, const char *log)
     fa[nf++] = sdup(&b, "--log");
     fa[nf++] = sdup(&b, log);
     fa[nf++] = sdup(&b, "--progress");
+    fa[nf++] = sdup(&b, "--key-file");
+    fa[nf++] = sdup(&b, g_key_path);
     fa[nf++] = sdup(&b, o->realtime ? "--realtime" : "--lockstep");
     if (o->duration != NULL) {
         fa[nf++] = sdup(&b, "--duration");
@@ -321,16 +380,34 @@ static int run_in_process(const opts_t *o, const char *log)
     fo.duration_s = o->duration != NULL ? atof(o->duration) : 0.0;
     fo.state_hz = o->rate != NULL ? atof(o->rate) : 0.0;
     nadir_bridge_cfg_default(&bc);
+    {
+        /* one process: the key never leaves memory */
+        unsigned char key[NADIR_KEY_LEN];
+        if (nadir_auth_init() != 0) {
+            return -1;
+        }
+        do {
+            randombytes_buf(key, sizeof key);
+        } while (sodium_is_zero(key, sizeof key));
+        rc = nadir_keyring_add(&bc.keys, 1, key, NULL);
+        sodium_memzero(key, sizeof key);
+        if (rc != 0) {
+            return -1;
+        }
+    }
     lcm = lcm_create("memq://");
     if (lcm == NULL) {
         fprintf(stderr, "nadir-sil: memq:// failed\n");
         return -1;
     }
     if (ctrl_node_init(&g_ctrl, &g_cfg, &bc, lcm, stderr) != 0) {
+        nadir_keyring_wipe(&bc.keys);
         lcm_destroy(lcm);
         return -1;
     }
-    if (fsw_init(&g_fsw, &g_cfg, &fo, &bc, lcm, stderr) != 0) {
+    rc = fsw_init(&g_fsw, &g_cfg, &fo, &bc, lcm, stderr);
+    nadir_keyring_wipe(&bc.keys);
+    if (rc != 0) {
         ctrl_node_close(&g_ctrl);
         lcm_destroy(lcm);
         return -1;
@@ -413,9 +490,11 @@ int main(int argc, char **argv)
                             "refusing to send multicast\n");
             return 1;
         }
-        rc = run_processes(&o, NADIR_LCM_NETNS_URL, log);
+        rc = key_make() != 0 ? -1 : run_processes(&o, NADIR_LCM_NETNS_URL, log);
+        key_remove();
     } else if (o.url != NULL && strncmp(o.url, "memq://", 7) != 0) {
-        rc = run_processes(&o, o.url, log);
+        rc = key_make() != 0 ? -1 : run_processes(&o, o.url, log);
+        key_remove();
     } else {
         rc = run_in_process(&o, log);
     }

@@ -239,9 +239,13 @@ int fsw_init(fsw_t *f, const sil_cfg_t *cfg, const fsw_opts_t *o,
     bc.lim.timeout_max_s = cfg->cmd_timeout_max_s;
     bc.verbose = o->verbose;
     nadir_bridge_set_time(&f->bridge, 0, f->s.t.tt_ns);
-    if (nadir_bridge_init(&f->bridge, &bc, lcm, f->wheels.wif) != 0) {
-        fprintf(err, "nadir-fsw: LCM bridge failed to start (URL %s)\n",
-                bc.url != NULL ? bc.url : "default");
+    rc = nadir_bridge_init(&f->bridge, &bc, lcm, f->wheels.wif);
+    nadir_keyring_wipe(&bc.keys);
+    if (rc != 0) {
+        fprintf(err, "nadir-fsw: LCM bridge failed to start (URL %s%s)\n",
+                bc.url != NULL ? bc.url : "default",
+                bcfg->keys.n == 0 && !bcfg->insecure ? "; no command key and not insecure"
+                                                     : "");
         fsw_wheels_close(&f->wheels);
         return -1;
     }

@@ -120,12 +120,29 @@ int main(int argc, char **argv)
     }
     if (scn == NULL) {
         usage(stderr);
+        nadir_keyring_wipe(&bc.keys);
         return 2;
+    }
+    if (bc.keys.n == 0 && !bc.insecure) {
+        fputs("nadir-fsw: no command key: give --key-file [ID:]PATH (docs/security.md), "
+              "or --insecure to accept unauthenticated wheel commands\n", stderr);
+        return 2;
+    }
+    if (bc.keys.n > 0 && bc.insecure) {
+        fputs("nadir-fsw: --insecure with --key-file: choose one\n", stderr);
+        nadir_keyring_wipe(&bc.keys);
+        return 2;
+    }
+    if (bc.insecure) {
+        fputs("nadir-fsw: INSECURE: wheel commands are NOT authenticated; every state "
+              "and event says so\n", stderr);
     }
     if (sil_cfg_load(scn, &g_cfg, stderr) != 0) {
         return 2;
     }
-    if (fsw_init(&g_fsw, &g_cfg, &o, &bc, NULL, stderr) != 0) {
+    rc = fsw_init(&g_fsw, &g_cfg, &o, &bc, NULL, stderr);
+    nadir_keyring_wipe(&bc.keys);   /* the bridge holds its own copy */
+    if (rc != 0) {
         return 1;
     }
     memset(&sa, 0, sizeof sa);

@@ -3,10 +3,13 @@
  */
 #include "bridge.h"
 
+#include <dirent.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "nadir_fsw_event_t.h"
 #include "nadir_fsw_state_t.h"
@@ -18,6 +21,79 @@ int64_t nadir_lcm_utime_now(void)
     struct timespec ts;
     clock_gettime(CLOCK_REALTIME, &ts);
     return (int64_t)ts.tv_sec * 1000000 + (int64_t)(ts.tv_nsec / 1000);
+}
+
+/* Socket inodes among our file descriptors (at most max). */
+#define DROPS_MAX_SOCKS 64
+#define DROPS_MAX_FDS 4096
+#define DROPS_MAX_LINES 65536
+static size_t socket_inodes(unsigned long ino[], size_t max)
+{
+    DIR *d = opendir("/proc/self/fd");
+    struct dirent *de;
+    size_t n = 0, seen = 0;
+    if (d == NULL) {
+        return 0;
+    }
+    while (n < max && seen < DROPS_MAX_FDS && (de = readdir(d)) != NULL) {
+        char path[64], link[64];
+        ssize_t len;
+        unsigned long v;
+        seen++;
+        if (de->d_name[0] < '0' || de->d_name[0] > '9'
+            || snprintf(path, sizeof path, "/proc/self/fd/%.20s", de->d_name) >= (int)sizeof path) {
+            continue;
+        }
+        len = readlink(path, link, sizeof link - 1);
+        if (len <= 0) {
+            continue;
+        }
+        link[len] = '\0';
+        if (sscanf(link, "socket:[%lu]", &v) == 1) {
+            ino[n++] = v;
+        }
+    }
+    closedir(d);
+    return n;
+}
+
+int64_t nadir_lcm_os_drops(void)
+{
+    static const char *const tables[] = {"/proc/self/net/udp", "/proc/self/net/udp6"};
+    unsigned long ino[DROPS_MAX_SOCKS];
+    size_t n = socket_inodes(ino, DROPS_MAX_SOCKS), t, k;
+    int64_t sum = 0;
+    int found = 0;
+    if (n == 0) {
+        return -1;
+    }
+    for (t = 0; t < 2; t++) {
+        FILE *f = fopen(tables[t], "r");
+        char line[512];
+        long lines = 0;
+        if (f == NULL) {
+            continue;
+        }
+        while (lines < DROPS_MAX_LINES && fgets(line, sizeof line, f) != NULL) {
+            unsigned long inode;
+            long long drops;
+            lines++;
+            if (sscanf(line, "%*s %*s %*s %*s %*s %*s %*s %*s %*s %lu %*s %*s %lld",
+                       &inode, &drops) != 2 || drops < 0) {
+                continue;
+            }
+            for (k = 0; k < n; k++) {
+                if (ino[k] == inode) {
+                    found = 1;
+                    if (drops < INT64_MAX - sum) {
+                        sum += drops;
+                    }
+                }
+            }
+        }
+        fclose(f);
+    }
+    return found ? sum : -1;
 }
 
 static int64_t wall_ns(void)
@@ -46,6 +122,8 @@ void nadir_bridge_cfg_default(nadir_bridge_cfg_t *cfg)
     set_chan(cfg->chan_status, NADIR_CHAN_STATUS);
     set_chan(cfg->chan_event, NADIR_CHAN_EVENT);
     cfg->lim.timeout_max_s = 10.0;
+    cfg->lim.seq_window = NADIR_BRIDGE_SEQ_WINDOW;
+    cfg->lim.max_age_s = NADIR_BRIDGE_MAX_AGE_S;
 }
 
 static int chan_ok(const char *c)
@@ -60,7 +138,10 @@ static int cfg_ok(const nadir_bridge_cfg_t *cfg)
     if (!chan_ok(cfg->chan_state) || !chan_ok(cfg->chan_cmd)
         || !chan_ok(cfg->chan_status) || !chan_ok(cfg->chan_event)
         || cfg->lim.n_wheels < 1 || cfg->lim.n_wheels > NADIR_MAX_WHEELS
-        || !(cfg->lim.timeout_max_s > 0.0) || !isfinite(cfg->lim.timeout_max_s)) {
+        || !(cfg->lim.timeout_max_s > 0.0) || !isfinite(cfg->lim.timeout_max_s)
+        || cfg->lim.seq_window < 1 || !(cfg->lim.max_age_s > 0.0)
+        || !(cfg->lim.max_age_s <= 1e6) || cfg->keys.n > NADIR_KEYRING_MAX
+        || (cfg->keys.n == 0 && !cfg->insecure)) {
         return 0;
     }
     for (i = 0; i < cfg->lim.n_wheels; i++) {
@@ -93,15 +174,18 @@ static int publish(nadir_bridge_t *b, const char *chan, int len)
 
 static void latency_note(nadir_bridge_t *b, int64_t utime_us)
 {
-    int64_t lat_ns;
+    int64_t lat_ns, now_ns = wall_ns();
     double l2;
     long bin;
-    if (utime_us <= 0) {
-        return;
-    }
-    lat_ns = wall_ns() - utime_us * 1000;
-    if (lat_ns < 0 || lat_ns > INT64_C(3600000000000)) {
+    /* only a stamp within the last hour: no overflow below (the stamp
+     * comes from the bus) */
+    if (utime_us <= 0 || utime_us > now_ns / 1000 + 1
+        || now_ns / 1000 - utime_us > INT64_C(3600000000)) {
         return;   /* clocks of different hosts, or a nonsense stamp */
+    }
+    lat_ns = now_ns - utime_us * 1000;
+    if (lat_ns < 0 || lat_ns > INT64_C(3600000000000)) {
+        return;
     }
     if (lat_ns < 1) {
         lat_ns = 1;
@@ -146,7 +230,7 @@ static const char *kind_str(int kind)
 {
     static const char *const names[] = {
         "health", "cmd-rejected", "watchdog-trip", "watchdog-clear", "limit",
-        "wheel-fault", "wheel-if-error", "start", "stop"};
+        "wheel-fault", "wheel-if-error", "start", "stop", "insecure"};
     if (kind < 0 || (size_t)kind >= sizeof names / sizeof names[0]) {
         return "?";
     }
@@ -180,6 +264,16 @@ int nadir_bridge_event(nadir_bridge_t *b, int kind, int reason, int64_t seq,
     e.n_limit_speed = b->cnt.limit_speed;
     e.n_wheel_if_errors = b->cnt.wheel_if_errors;
     e.n_steps = b->cnt.steps;
+    e.insecure = (int8_t)(b->cfg.keys.n == 0 ? 1 : 0);
+    e.n_cmd_seq_gap = b->cnt.seq_gap;
+    e.n_events_suppressed = b->rej_events_suppressed;
+    if (kind == NADIR_FSW_EVENT_T_KIND_HEALTH || kind == NADIR_FSW_EVENT_T_KIND_STOP
+        || kind == NADIR_FSW_EVENT_T_KIND_START) {
+        /* the drop counter: only at these rates (it reads /proc) */
+        /* our sockets were opened by this process: their count is ours */
+        b->cnt.os_drops = nadir_lcm_os_drops();
+    }
+    e.n_os_drops = b->cnt.os_drops;
     e.safe = (int8_t)(b->safe ? 1 : 0);
     e.cpu_step_mean_s = b->cnt.steps > 0 ? b->cpu_step_sum_s / (double)b->cnt.steps : 0.0;
     e.cpu_step_max_s = b->cpu_step_max_s;
@@ -229,15 +323,21 @@ static void on_cmd(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
     nadir_bridge_t *b = user;
     nadir_wheel_cmd_t c;
     nadir_cmd_verdict_t v;
-    int64_t state_seq = 0, utime = 0;
+    nadir_cmd_ctx_t ctx;
+    nadir_cmd_info_t info;
     int r;
 
     b->cnt.received++;
     if (b->log != NULL) {
         (void)lcm_publish(b->log, channel, rbuf->data, rbuf->data_size);
     }
-    r = nadir_lcm_cmd_check(rbuf->data, rbuf->data_size, &b->cfg.lim, b->last_seq,
-                            &c, &state_seq, &utime, &v);
+    ctx.keys = b->cfg.keys.n > 0 ? &b->cfg.keys : NULL;
+    ctx.session = b->session;
+    ctx.last_seq = b->last_seq;
+    ctx.last_utime_us = b->last_utime_us;
+    ctx.now_us = nadir_lcm_utime_now();
+    memset(&info, 0, sizeof info);
+    r = nadir_lcm_cmd_check(rbuf->data, rbuf->data_size, &b->cfg.lim, &ctx, &c, &info, &v);
     if (r != 0) {
         b->cnt.rejected++;
         if (r > 0 && r < NADIR_BRIDGE_N_REASONS) {
@@ -258,15 +358,21 @@ static void on_cmd(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
         return;
     }
     b->cnt.accepted++;
-    b->last_seq = v.seq;
-    b->last_state_seq = state_seq;
+    if (b->session == info.session && info.seq > b->last_seq + 1) {
+        /* within the window: no overflow */
+        b->cnt.seq_gap += info.seq - b->last_seq - 1;
+    }
+    b->session = info.session;
+    b->last_seq = info.seq;
+    b->last_utime_us = info.utime_us;
+    b->last_state_seq = info.state_seq;
     if (b->wif.command != NULL && b->wif.command(b->wif.ctx, &c, b->now_ns) != 0) {
         b->cnt.wheel_if_errors++;
         (void)nadir_bridge_event(b, NADIR_FSW_EVENT_T_KIND_WHEEL_IF_ERROR, 0, v.seq,
                                  -1, 0.0, 0);
         return;
     }
-    latency_note(b, utime);
+    latency_note(b, info.utime_us);
     b->applied = c;
     b->t_last_valid_ns = b->now_ns;
     b->timeout_s = c.timeout_s;
@@ -284,7 +390,7 @@ int nadir_bridge_init(nadir_bridge_t *b, const nadir_bridge_cfg_t *cfg,
     nadir_fsw_state_t s;
     nadir_wheel_report_t w;
     nadir_fsw_event_t e;
-    if (b == NULL || cfg == NULL || !cfg_ok(cfg)) {
+    if (b == NULL || cfg == NULL || !cfg_ok(cfg) || nadir_auth_init() != 0) {
         return -1;
     }
     memset(&s, 0, sizeof s);
@@ -321,7 +427,14 @@ int nadir_bridge_init(nadir_bridge_t *b, const nadir_bridge_cfg_t *cfg,
      * message on the command channel is seen and counted */
     (void)lcm_subscription_set_queue_capacity(b->sub, NADIR_BRIDGE_MAX_PER_POLL);
     b->safe = 1;
+    b->cnt.os_drops = -1;
     (void)send_safe(b);
+    if (b->cfg.keys.n == 0) {
+        (void)nadir_bridge_event(b, NADIR_FSW_EVENT_T_KIND_INSECURE, 0, 0, -1, 0.0, 0);
+        if (b->cfg.verbose) {
+            fprintf(stderr, "nadir-fsw: INSECURE: wheel commands are not authenticated\n");
+        }
+    }
     return 0;
 }
 
@@ -345,6 +458,7 @@ void nadir_bridge_close(nadir_bridge_t *b)
     if (b == NULL) {
         return;
     }
+    nadir_keyring_wipe(&b->cfg.keys);
     if (b->log != NULL) {
         lcm_destroy(b->log);
         b->log = NULL;
@@ -495,7 +609,8 @@ int nadir_bridge_publish_state(nadir_bridge_t *b, const nadir_state_t *s,
     memcpy(m.torque_srp_body_N_m, x->torque_srp_body_N_m, sizeof m.torque_srp_body_N_m);
     m.substeps = (int32_t)s->substeps;
     m.flags = (int32_t)s->flags;
-    m.faults = x->faults | (b->safe ? NADIR_FSW_STATE_T_FAULT_SAFE_MODE : 0);
+    m.faults = x->faults | (b->safe ? NADIR_FSW_STATE_T_FAULT_SAFE_MODE : 0)
+               | (b->cfg.keys.n == 0 ? NADIR_FSW_STATE_T_FAULT_INSECURE : 0);
     m.cmd_seq = b->last_seq;
     return publish(b, b->cfg.chan_state,
                    nadir_fsw_state_t_encode(b->buf, 0, (int)sizeof b->buf, &m));

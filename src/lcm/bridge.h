@@ -5,7 +5,8 @@
  * events/health (fsw_event_t), each encoded into a buffer of the bridge
  * (no allocation per message) and published on a configurable channel.
  * In: wheel commands (wheel_command_t).  Every message on the command
- * channel is checked (nadir_lcm_cmd_check) before anything is applied; a
+ * channel is authenticated and checked (nadir_lcm_cmd_check,
+ * docs/security.md) before anything is applied; a
  * message that fails a check is rejected, counted by reason and reported
  * with an event, never applied, and never a crash.  A valid command goes
  * to the wheels through the wheel interface (src/fsw/wheel_if.h).
@@ -33,6 +34,7 @@
 
 #include <lcm/lcm.h>
 
+#include "cmd_auth.h"
 #include "nadir/nadir.h"
 #include "wheel_if.h"
 
@@ -52,6 +54,10 @@
 /** Most rejection events published per second of the flight clock (the
  *  counters still count every rejection; the next event carries them). */
 #define NADIR_BRIDGE_MAX_REJECT_EVENTS_PER_S 20
+/** Default largest step of seq within a session (the window). */
+#define NADIR_BRIDGE_SEQ_WINDOW 100000
+/** Default largest |receiver's wall clock - command utime|, s. */
+#define NADIR_BRIDGE_MAX_AGE_S 10.0
 /** Most messages handled by one nadir_bridge_poll. */
 #define NADIR_BRIDGE_MAX_PER_POLL 1000
 
@@ -67,7 +73,25 @@ typedef struct {
     double max_torque_N_m[NADIR_MAX_WHEELS]; /**< |setpoint| in TORQUE mode */
     double max_speed_rad_s[NADIR_MAX_WHEELS];/**< |setpoint| in SPEED mode */
     double timeout_max_s;                    /**< largest timeout_s accepted */
+    int64_t seq_window;                      /**< largest seq step in a session, >= 1 */
+    double max_age_s;                        /**< largest |now - utime|, s, > 0 */
 } nadir_cmd_limits_t;
+
+/** What a command is checked against besides the limits: the keys and
+ *  what the receiver remembers of the last accepted command. */
+typedef struct {
+    const nadir_keyring_t *keys;  /**< NULL: insecure, no MAC checked */
+    int64_t session;              /**< of the last accepted (0: none yet) */
+    int64_t last_seq;             /**< of the last accepted */
+    int64_t last_utime_us;        /**< of the last accepted */
+    int64_t now_us;               /**< the receiver's wall clock, us since 1970 */
+} nadir_cmd_ctx_t;
+
+/** What an accepted command said besides the wheel setpoints. */
+typedef struct {
+    int64_t seq, session, state_seq, utime_us;
+    int32_t key_id;
+} nadir_cmd_info_t;
 
 /** Why a command was rejected (fsw_event_t REJ_*). */
 typedef struct {
@@ -82,23 +106,34 @@ typedef struct {
  *
  * Given:   data, size   the message as received
  *          lim          limits
- *          last_seq     seq of the last accepted command (0: none yet)
+ *          ctx          keys (NULL: insecure) and the last accepted command
  * Returned: out         the command for the wheel interface (only when
- *                       accepted); state_seq (may be NULL) the state it
- *                       answers; utime_us (may be NULL) its utime
+ *                       accepted)
+ *          info         (may be NULL) seq, session, state_seq, utime,
+ *                       key_id of an accepted command
  *          v            verdict: reason 0 when accepted
  * Returns: the reason (0 accepted, else REJ_*).
- * Notes:   order of the checks: size (exactly the encoded size of
- *          wheel_command_t), decode (fingerprint), wheel count, non-finite
- *          timeout or setpoint, mode, setpoint range, timeout range,
- *          sequence (repeated, stale); the first failure decides.  Only
- *          the first n_wheels entries are checked and used; the others
- *          are ignored.  A seq is accepted only above last_seq (and > 0).
+ * Notes:   order of the checks, the first failure decides:
+ *          size (exactly the encoded size of wheel_command_t), decode
+ *          (fingerprint); then authentication, before any field is
+ *          trusted (unless ctx->keys is NULL): key_id 0 (NO_MAC), key_id
+ *          not in the ring (UNKNOWN_KEY), MAC (BAD_MAC); then wheel count,
+ *          non-finite timeout or setpoint, mode, setpoint range, timeout
+ *          range; then freshness and order: session 0 (REPLAY), utime
+ *          <= 0 or |now - utime| > max_age_s (STALE), seq <= 0 (SEQ_STALE);
+ *          in the session of the last accepted command: seq equal
+ *          (SEQ_REPEATED), below (SEQ_STALE), more than seq_window above
+ *          (WINDOW); another session: utime not after that of the last
+ *          accepted command (REPLAY), seq above seq_window (WINDOW: a new
+ *          session starts at 1).  The first command of all (ctx->session 0)
+ *          may have any seq >= 1.  Only the first n_wheels entries are
+ *          checked and used.  No integer arithmetic on a received value
+ *          can overflow.
  */
 int nadir_lcm_cmd_check(const void *data, size_t size,
-                        const nadir_cmd_limits_t *lim, int64_t last_seq,
-                        nadir_wheel_cmd_t *out, int64_t *state_seq,
-                        int64_t *utime_us, nadir_cmd_verdict_t *v);
+                        const nadir_cmd_limits_t *lim, const nadir_cmd_ctx_t *ctx,
+                        nadir_wheel_cmd_t *out, nadir_cmd_info_t *info,
+                        nadir_cmd_verdict_t *v);
 
 /** Short name of a REJ_* reason ("size", "decode", ...). */
 const char *nadir_lcm_reject_str(int reason);
@@ -112,6 +147,10 @@ typedef struct {
     char chan_status[NADIR_BRIDGE_CHAN_LEN];
     char chan_event[NADIR_BRIDGE_CHAN_LEN];
     nadir_cmd_limits_t lim;
+    nadir_keyring_t keys; /**< pre-shared keys (--key-file); wiped by
+                               nadir_bridge_close */
+    int insecure;      /**< no keys: accept commands without a MAC, and say
+                            so in every state and event (--insecure) */
     int verbose;       /**< print events on stderr */
 } nadir_bridge_cfg_t;
 
@@ -124,6 +163,11 @@ typedef struct {
     int64_t wheel_if_errors;
     int64_t steps;
     int64_t publish_errors;
+    int64_t seq_gap;          /**< seq skipped within a session */
+    int64_t os_drops;         /**< kernel drops on our UDP sockets (they
+                                   are this process's: since start), as
+                                   of the last HEALTH/START/STOP event;
+                                   -1: cannot tell (memq://, no /proc) */
 } nadir_bridge_counters_t;
 
 /** Extra telemetry of a state beyond nadir_state_t. */
@@ -152,6 +196,8 @@ typedef struct {
     int64_t t_tt_ns;
     /* commands */
     int64_t last_seq;                /**< last accepted (0 none) */
+    int64_t session;                 /**< session of the last accepted (0 none) */
+    int64_t last_utime_us;           /**< utime of the last accepted */
     int64_t last_state_seq;          /**< state_seq of the last accepted */
     uint64_t t_last_valid_ns;
     double timeout_s;
@@ -174,13 +220,15 @@ typedef struct {
     uint8_t buf[NADIR_BRIDGE_BUF_LEN];
 } nadir_bridge_t;
 
-/** Default channels, no URL, the given limits. */
+/** Default channels, no URL, no keys, seq window and maximum age. */
 void nadir_bridge_cfg_default(nadir_bridge_cfg_t *cfg);
 
 /**
  * Start a bridge: use lcm (not owned) or, when NULL, create one from
  * cfg->url; subscribe to the command channel; wheels start in safe mode
- * (an IDLE command is sent through wif).
+ * (an IDLE command is sent through wif).  A configuration with no key
+ * and not insecure is refused; with insecure, a KIND_INSECURE event is
+ * published and every state and event says so.
  * Returns 0, or -1 (bad configuration, lcm_create or subscription failed:
  * nothing left open).
  */
@@ -229,6 +277,14 @@ int nadir_bridge_event(nadir_bridge_t *b, int kind, int reason, int64_t seq,
 
 /** Latency percentile (0..1) of the accepted commands, s (0 if none). */
 double nadir_bridge_latency_pct(const nadir_bridge_t *b, double pct);
+
+/**
+ * Datagrams the kernel dropped on this process's UDP sockets (the drops
+ * column of /proc/self/net/udp and udp6 for the socket inodes among
+ * /proc/self/fd), summed; bounded reads.  Returns the count, or -1 when
+ * it cannot tell.
+ */
+int64_t nadir_lcm_os_drops(void);
 
 /** Host wall clock, us since 1970 (the utime of messages). */
 int64_t nadir_lcm_utime_now(void);

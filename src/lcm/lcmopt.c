@@ -18,6 +18,24 @@ int nadir_lcm_opt(int argc, char **argv, int *i, nadir_bridge_cfg_t *cfg, FILE *
     dst[2] = cfg->chan_cmd;
     dst[3] = cfg->chan_status;
     dst[4] = cfg->chan_event;
+    if (strcmp(a, "--insecure") == 0) {
+        cfg->insecure = 1;
+        *i += 1;
+        return 1;
+    }
+    if (strcmp(a, "--key-file") == 0) {
+        char why[512];
+        if (*i + 1 >= argc) {
+            fprintf(err, "%s needs a value\n", a);
+            return -1;
+        }
+        if (nadir_keyring_add_arg(&cfg->keys, argv[*i + 1], why, sizeof why) != 0) {
+            fprintf(err, "key refused: %s\n", why);
+            return -1;
+        }
+        *i += 2;
+        return 1;
+    }
     for (k = 0; k < 5; k++) {
         if (strcmp(a, names[k]) == 0) {
             break;
