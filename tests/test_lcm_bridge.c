@@ -65,6 +65,8 @@ static void limits(nadir_cmd_limits_t *l)
         l->max_speed_rad_s[i] = 600.0;
     }
     l->timeout_max_s = 5.0;
+    l->seq_window = NADIR_BRIDGE_SEQ_WINDOW;
+    l->max_age_s = NADIR_BRIDGE_MAX_AGE_S;
 }
 
 static void good_cmd(nadir_wheel_command_t *m, int64_t seq)
@@ -82,6 +84,7 @@ static void good_cmd(nadir_wheel_command_t *m, int64_t seq)
     m->mode[3] = NADIR_WHEEL_COMMAND_T_MODE_SPEED;
     m->setpoint[3] = -300.0;
     m->timeout_s = 1.0;
+    m->session = 0x1234;
 }
 
 static int enc(const nadir_wheel_command_t *m, uint8_t *buf, size_t len)
@@ -89,14 +92,28 @@ static int enc(const nadir_wheel_command_t *m, uint8_t *buf, size_t len)
     return nadir_wheel_command_t_encode(buf, 0, (int)len, m);
 }
 
+/* Check raw bytes, insecure (no keys: tests/test_lcm_auth.c has the MAC),
+ * after a command of the same session with seq last (0: none yet). */
+static int chk(const void *buf, size_t n, int64_t last, nadir_wheel_cmd_t *out,
+               nadir_cmd_info_t *info, nadir_cmd_verdict_t *v)
+{
+    nadir_cmd_limits_t l;
+    nadir_cmd_ctx_t ctx;
+    limits(&l);
+    memset(&ctx, 0, sizeof ctx);
+    ctx.keys = NULL;
+    ctx.session = last > 0 ? 0x1234 : 0;
+    ctx.last_seq = last;
+    ctx.now_us = nadir_lcm_utime_now();
+    return nadir_lcm_cmd_check(buf, n, &l, &ctx, out, info, v);
+}
+
 static int check(const nadir_wheel_command_t *m, int64_t last, nadir_wheel_cmd_t *out,
                  nadir_cmd_verdict_t *v)
 {
     uint8_t buf[1024];
-    nadir_cmd_limits_t l;
     int n = enc(m, buf, sizeof buf);
-    limits(&l);
-    return nadir_lcm_cmd_check(buf, (size_t)n, &l, last, out, NULL, NULL, v);
+    return chk(buf, (size_t)n, last, out, NULL, v);
 }
 
 static void test_check(void)
@@ -106,7 +123,7 @@ static void test_check(void)
     nadir_cmd_verdict_t v;
     nadir_cmd_limits_t l;
     uint8_t buf[1024], big[2048];
-    int64_t ss = 0, ut = 0;
+    nadir_cmd_info_t info;
     int n;
 
     limits(&l);
@@ -114,7 +131,7 @@ static void test_check(void)
     good_cmd(&m, 5);
     n = enc(&m, buf, sizeof buf);
     CHECK(n > 0);
-    CHECK_EQ_INT(nadir_lcm_cmd_check(buf, (size_t)n, &l, 4, &out, &ss, &ut, &v), 0);
+    CHECK_EQ_INT(chk(buf, (size_t)n, 4, &out, &info, &v), 0);
     CHECK_EQ_INT(v.reason, 0);
     CHECK_EQ_INT((long)out.n, 4);
     CHECK_EQ_INT((long)out.seq, 5);
@@ -123,8 +140,10 @@ static void test_check(void)
     CHECK_NEAR(out.sp[1].setpoint, -1e-3, 0.0);
     CHECK_NEAR(out.sp[3].setpoint, -300.0, 0.0);
     CHECK_NEAR(out.timeout_s, 1.0, 0.0);
-    CHECK_EQ_INT((long)ss, 7);
-    CHECK_EQ_INT((long)ut, (long)m.utime);
+    CHECK_EQ_INT((long)info.state_seq, 7);
+    CHECK_EQ_INT((long)info.utime_us, (long)m.utime);
+    CHECK_EQ_INT((long)info.session, 0x1234);
+    CHECK_EQ_INT((long)info.seq, 5);
     /* first command ever: last_seq 0 */
     CHECK_EQ_INT(check(&m, 0, &out, &v), 0);
     /* IDLE ignores its setpoint, even a huge one; unused entries ignored */
@@ -145,26 +164,26 @@ static void test_check(void)
     /* size: truncated, one byte long, empty, NULL */
     good_cmd(&m, 5);
     n = enc(&m, buf, sizeof buf);
-    CHECK_EQ_INT(nadir_lcm_cmd_check(buf, (size_t)n - 1, &l, 0, &out, NULL, NULL, &v),
+    CHECK_EQ_INT(chk(buf, (size_t)n - 1, 0, &out, NULL, &v),
                  NADIR_FSW_EVENT_T_REJ_SIZE);
     CHECK_NEAR(v.value, (double)(n - 1), 0.0);
     memcpy(big, buf, (size_t)n);
     big[n] = 0;
-    CHECK_EQ_INT(nadir_lcm_cmd_check(big, (size_t)n + 1, &l, 0, &out, NULL, NULL, &v),
+    CHECK_EQ_INT(chk(big, (size_t)n + 1, 0, &out, NULL, &v),
                  NADIR_FSW_EVENT_T_REJ_SIZE);
-    CHECK_EQ_INT(nadir_lcm_cmd_check(buf, 0, &l, 0, &out, NULL, NULL, &v),
+    CHECK_EQ_INT(chk(buf, 0, 0, &out, NULL, &v),
                  NADIR_FSW_EVENT_T_REJ_SIZE);
-    CHECK_EQ_INT(nadir_lcm_cmd_check(NULL, (size_t)n, &l, 0, &out, NULL, NULL, &v),
+    CHECK_EQ_INT(chk(NULL, (size_t)n, 0, &out, NULL, &v),
                  NADIR_FSW_EVENT_T_REJ_SIZE);
-    CHECK_EQ_INT(nadir_lcm_cmd_check(big, sizeof big, &l, 0, &out, NULL, NULL, &v),
+    CHECK_EQ_INT(chk(big, sizeof big, 0, &out, NULL, &v),
                  NADIR_FSW_EVENT_T_REJ_SIZE);
     /* decode: a wrong fingerprint with the right size; another type */
     buf[0] ^= 0x5a;
-    CHECK_EQ_INT(nadir_lcm_cmd_check(buf, (size_t)n, &l, 0, &out, NULL, NULL, &v),
+    CHECK_EQ_INT(chk(buf, (size_t)n, 0, &out, NULL, &v),
                  NADIR_FSW_EVENT_T_REJ_DECODE);
     buf[0] ^= 0x5a;
     buf[7] ^= 0x01;
-    CHECK_EQ_INT(nadir_lcm_cmd_check(buf, (size_t)n, &l, 0, &out, NULL, NULL, &v),
+    CHECK_EQ_INT(chk(buf, (size_t)n, 0, &out, NULL, &v),
                  NADIR_FSW_EVENT_T_REJ_DECODE);
     buf[7] ^= 0x01;
     /* wheel count */
@@ -305,10 +324,12 @@ static void send(lcm_t *l, const nadir_wheel_command_t *m)
     CHECK(lcm_publish(l, NADIR_CHAN_CMD, buf, (unsigned)n) == 0);
 }
 
+/* insecure: these tests are of the checks after the MAC (test_lcm_auth.c) */
 static void bridge_cfg(nadir_bridge_cfg_t *c)
 {
     nadir_bridge_cfg_default(c);
     limits(&c->lim);
+    c->insecure = 1;
 }
 
 static void test_bridge(void)
@@ -357,6 +378,15 @@ static void test_bridge(void)
     CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -1);
     bridge_cfg(&c);
     c.lim.timeout_max_s = 0.0;
+    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -1);
+    bridge_cfg(&c);
+    c.insecure = 0;     /* no key and not insecure */
+    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -1);
+    bridge_cfg(&c);
+    c.lim.seq_window = 0;
+    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -1);
+    bridge_cfg(&c);
+    c.lim.max_age_s = NAN;
     CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -1);
     CHECK_EQ_INT(nadir_bridge_init(NULL, &c, l, wif), -1);
     CHECK_EQ_INT(fk.n_cmd, 0);
@@ -514,6 +544,11 @@ static void test_bridge(void)
     CHECK_EQ_INT((long)sk.status.cmd_seq, 2);
     CHECK_EQ_INT(sk.status.safe, 0);
     CHECK_EQ_INT(sk.event.kind, NADIR_FSW_EVENT_T_KIND_HEALTH);
+    /* insecure: said at the start, in every state and every event */
+    CHECK_EQ_INT(sk.kinds[NADIR_FSW_EVENT_T_KIND_INSECURE], 1);
+    CHECK((sk.state.faults & NADIR_FSW_STATE_T_FAULT_INSECURE) != 0);
+    CHECK_EQ_INT(sk.event.insecure, 1);
+    CHECK_EQ_INT((long)sk.event.n_os_drops, -1);   /* memq://: no socket to ask */
     CHECK_EQ_INT((long)sk.event.n_cmd_accepted, 2);
     CHECK_EQ_INT((long)sk.event.n_watchdog_trips, 1);
     CHECK_EQ_INT(sk.bad, 0);
