@@ -125,5 +125,6 @@ spy: $(NADIR_TYPES_JAR)
 	java -Djava.net.preferIPv4Stack=true -cp $(LCM_JAR):$(JCHART_JAR):$(NADIR_TYPES_JAR) \
 	    lcm.spy.Spy $(if $(LCM_URL),--lcm-url='$(LCM_URL)')
 
-bench-lcm: all $(B)/tests/test_lcm_net
+bench-lcm: all $(B)/tests/test_lcm_net $(B)/tests/test_lcm_auth
 	$(B)/tests/test_lcm_net --bench
+	$(B)/tests/test_lcm_auth --bench

@@ -4,7 +4,14 @@
  * has only loopback: commands in, state out, the watchdog, typed bad
  * commands and raw malformed datagrams (truncated, wrong fingerprint,
  * huge, garbage) sent into the group; then the whole loop (nadir-fsw and
- * nadir-ctrl as processes, through nadir-sil).
+ * nadir-ctrl as processes, through nadir-sil).  Commands are signed with a
+ * key file made for the run; the attacks of an unauthenticated process on
+ * the bus (forged, wrong key, unknown key id, replayed, stale, out of
+ * window, integer extremes) are each counted under their reason and do
+ * not touch the wheels or lock the link; nadir-fsw refuses to start
+ * without a key (or with a key file others can read) and says INSECURE
+ * everywhere with --insecure; a flood is accounted for (kernel drops read
+ * from /proc, seq gaps).
  *
  * Run without arguments, the program re-executes itself under
  * `unshare -n` (root needed; without it the test says SKIP and counts
@@ -30,7 +37,10 @@
 
 #include <lcm/lcm.h>
 
+#include <sodium.h>
+
 #include "bridge.h"
+#include "cmd_auth.h"
 #include "fsw.h"
 #include "harness.h"
 #include "netns.h"
@@ -50,6 +60,34 @@
 #define C_EVENT "T_EVENT"
 
 static char g_bin[4200];
+/* the run's key: a key file for nadir-fsw, the ring for signing here */
+static char g_key_dir[] = "/tmp/nadir-test-netkey-XXXXXX";
+static char g_key_path[128];
+static nadir_keyring_t g_ring;
+static int64_t g_session = 0x77;
+static int g_sign = 1;
+
+static int key_setup(void)
+{
+    char why[512];
+    if (mkdtemp(g_key_dir) == NULL) {
+        return -1;
+    }
+    snprintf(g_key_path, sizeof g_key_path, "%s/cmd.key", g_key_dir);
+    if (nadir_key_file_create(g_key_path) != 0
+        || nadir_keyring_add_file(&g_ring, 1, g_key_path, why, sizeof why) != 0) {
+        printf("key: %s\n", why);
+        return -1;
+    }
+    return 0;
+}
+
+static void key_teardown(void)
+{
+    nadir_keyring_wipe(&g_ring);
+    (void)unlink(g_key_path);
+    (void)rmdir(g_key_dir);
+}
 
 /* ---- what the client hears ---- */
 typedef struct {
@@ -128,6 +166,7 @@ static void cmd_fill(nadir_wheel_command_t *m, int64_t seq, double timeout_s)
         m->setpoint[i] = 1e-4 * (double)(i + 1) * (i % 2 ? -1.0 : 1.0);
     }
     m->timeout_s = timeout_s;
+    m->session = g_session;
 }
 
 static void cmd_send(lcm_t *l, const char *chan, nadir_wheel_command_t *m)
@@ -135,7 +174,18 @@ static void cmd_send(lcm_t *l, const char *chan, nadir_wheel_command_t *m)
     uint8_t buf[1024];
     int n;
     m->utime = nadir_lcm_utime_now();
+    if (g_sign) {
+        CHECK(nadir_lcm_cmd_sign(m, 1, g_ring.key[0]) == 0);
+    }
     n = nadir_wheel_command_t_encode(buf, 0, (int)sizeof buf, m);
+    CHECK(n > 0 && lcm_publish(l, chan, buf, (unsigned)n) == 0);
+}
+
+/* Send m as it is: no fresh stamp, no signature. */
+static void raw_send(lcm_t *l, const char *chan, const nadir_wheel_command_t *m)
+{
+    uint8_t buf[1024];
+    int n = nadir_wheel_command_t_encode(buf, 0, (int)sizeof buf, m);
     CHECK(n > 0 && lcm_publish(l, chan, buf, (unsigned)n) == 0);
 }
 
@@ -315,6 +365,8 @@ static void test_fsw_process(void)
     argv[i++] = (char *)(uintptr_t)C_STATUS;
     argv[i++] = (char *)(uintptr_t)"--chan-event";
     argv[i++] = (char *)(uintptr_t)C_EVENT;
+    argv[i++] = (char *)(uintptr_t)"--key-file";
+    argv[i++] = g_key_path;
     argv[i] = NULL;     /* no --url: LCM_DEFAULT_URL decides */
 
     memset(&sk, 0, sizeof sk);
@@ -341,6 +393,8 @@ static void test_fsw_process(void)
     CHECK(sk.state.h_m > 480e3 && sk.state.h_m < 525e3);
     CHECK(sk.state.pointing_error_rad > 0.17 && sk.state.pointing_error_rad < 0.18);
     CHECK_EQ_INT(sk.kinds[NADIR_FSW_EVENT_T_KIND_START], 1);
+    CHECK_EQ_INT(sk.state.faults & NADIR_FSW_STATE_T_FAULT_INSECURE, 0);
+    CHECK_EQ_INT(sk.kinds[NADIR_FSW_EVENT_T_KIND_INSECURE], 0);
 
     /* commands in: 30 commands at 20 Hz, each held 0.5 s */
     for (i = 0; i < 30; i++) {
@@ -387,6 +441,54 @@ static void test_fsw_process(void)
     CHECK_EQ_INT((long)sk.event.n_cmd_rejected, 7);
     CHECK_EQ_INT(sk.status.safe, 1);
     CHECK_EQ_INT((long)sk.status.cmd_seq, (long)seq);
+
+    /* a process on the bus without the key, and replays of what it heard:
+     * each refused for its reason, the wheels stay safe, the link open */
+    {
+        nadir_wheel_command_t heard;
+        unsigned char other[NADIR_KEY_LEN];
+        int64_t r0 = sk.event.n_cmd_rejected;
+        randombytes_buf(other, sizeof other);
+        cmd_fill(&heard, seq, 0.3);                        /* what was accepted last */
+        g_sign = 0;
+        cmd_fill(&m, seq + 1, 5.0); cmd_send(l, C_CMD, &m);              /* no MAC */
+        cmd_fill(&m, INT64_MAX, 5.0); cmd_send(l, C_CMD, &m);            /* no MAC, jump */
+        cmd_fill(&m, seq + 1, 5.0); m.utime = nadir_lcm_utime_now();
+        CHECK(nadir_lcm_cmd_sign(&m, 1, other) == 0); raw_send(l, C_CMD, &m);  /* wrong key */
+        cmd_fill(&m, seq + 1, 5.0); m.utime = nadir_lcm_utime_now();
+        CHECK(nadir_lcm_cmd_sign(&m, 2, other) == 0); raw_send(l, C_CMD, &m);  /* unknown id */
+        cmd_fill(&m, seq + 1, 5.0); m.key_id = 1; m.utime = nadir_lcm_utime_now();
+        randombytes_buf(m.mac, sizeof m.mac); raw_send(l, C_CMD, &m);     /* guessed MAC */
+        g_sign = 1;
+        /* authentic ones, as recorded or as a confused key holder sends them */
+        heard.utime = nadir_lcm_utime_now() - 200000;
+        CHECK(nadir_lcm_cmd_sign(&heard, 1, g_ring.key[0]) == 0);
+        raw_send(l, C_CMD, &heard);                                      /* replayed */
+        cmd_fill(&m, INT64_MAX, 5.0); cmd_send(l, C_CMD, &m);            /* out of window */
+        cmd_fill(&m, seq + 1, 5.0); m.utime = nadir_lcm_utime_now() - 30000000;
+        CHECK(nadir_lcm_cmd_sign(&m, 1, g_ring.key[0]) == 0); raw_send(l, C_CMD, &m); /* stale */
+        cmd_fill(&m, seq + 1, 5.0); m.utime = INT64_MAX;
+        CHECK(nadir_lcm_cmd_sign(&m, 1, g_ring.key[0]) == 0); raw_send(l, C_CMD, &m); /* overflow */
+        cmd_fill(&m, seq + 1, 5.0); m.session = 0; cmd_send(l, C_CMD, &m);  /* session 0 */
+        cmd_fill(&m, seq + 1, 1e300); cmd_send(l, C_CMD, &m);             /* absurd timeout */
+        pump(l, 0.4);
+        CHECK_EQ_INT(sk.reasons[NADIR_FSW_EVENT_T_REJ_NO_MAC], 2);
+        CHECK_EQ_INT(sk.reasons[NADIR_FSW_EVENT_T_REJ_BAD_MAC], 2);
+        CHECK_EQ_INT(sk.reasons[NADIR_FSW_EVENT_T_REJ_UNKNOWN_KEY], 1);
+        CHECK_EQ_INT(sk.reasons[NADIR_FSW_EVENT_T_REJ_SEQ_REPEATED], 2);
+        CHECK_EQ_INT(sk.reasons[NADIR_FSW_EVENT_T_REJ_WINDOW], 1);
+        CHECK_EQ_INT(sk.reasons[NADIR_FSW_EVENT_T_REJ_STALE], 2);
+        CHECK_EQ_INT(sk.reasons[NADIR_FSW_EVENT_T_REJ_REPLAY], 1);
+        CHECK_EQ_INT(sk.reasons[NADIR_FSW_EVENT_T_REJ_TIMEOUT], 2);
+        CHECK_EQ_INT((long)(sk.event.n_cmd_rejected - r0), 11);
+        CHECK_EQ_INT((long)sk.event.n_rejected[NADIR_FSW_EVENT_T_REJ_BAD_MAC], 2);
+        CHECK_EQ_INT(sk.status.safe, 1);
+        CHECK_EQ_INT((long)sk.status.cmd_seq, (long)seq);
+        CHECK_NEAR(sk.state.wheel_torque_N_m[0], 0.0, 0.0);
+        printf("attacks from the bus without the key: %lld refused, wheels safe, cmd_seq %lld\n",
+               (long long)(sk.event.n_cmd_rejected - r0), (long long)sk.status.cmd_seq);
+        pump(l, 1.0);   /* a new second: rejection events are not capped below */
+    }
 
     /* raw datagrams into the group */
     {
@@ -459,6 +561,13 @@ static void test_fsw_process(void)
     CHECK_EQ_INT((long)sk.status.cmd_seq, (long)seq);
     CHECK_EQ_INT(sk.kinds[NADIR_FSW_EVENT_T_KIND_WATCHDOG_CLEAR], 2);
     CHECK_EQ_INT(sk.bad, 0);
+    /* a restarted controller: a new session from seq 1 is taken */
+    g_session++;
+    cmd_fill(&m, 1, 5.0);
+    cmd_send(l, C_CMD, &m);
+    pump(l, 0.2);
+    CHECK_EQ_INT((long)sk.status.cmd_seq, 1);
+    CHECK_EQ_INT(sk.status.safe, 0);
 
     /* SIGTERM: final health and STOP, exit 0 */
     kill(pid, SIGTERM);
@@ -467,10 +576,240 @@ static void test_fsw_process(void)
     CHECK_EQ_INT(rc, 0);
     remove(scn);
     CHECK_EQ_INT(sk.kinds[NADIR_FSW_EVENT_T_KIND_STOP], 1);
-    CHECK_EQ_INT((long)sk.health.n_cmd_accepted, 31);
+    CHECK_EQ_INT((long)sk.health.n_cmd_accepted, 32);
+    CHECK(sk.health.n_os_drops >= 0);   /* udpm: the kernel's counter is read */
     CHECK_EQ_INT((long)sk.health.n_watchdog_trips, 1);
-    CHECK(sk.health.n_latency == 31 && sk.health.cmd_latency_p50_s > 0.0
+    CHECK(sk.health.n_latency == 32 && sk.health.cmd_latency_p50_s > 0.0
           && sk.health.cmd_latency_p99_s < 0.1);
+    lcm_destroy(l);
+}
+
+/* Run nadir-fsw with extra arguments; its exit status and stderr. */
+static int fsw_try(const char *extra[], int n_extra, char *err, size_t err_len,
+                   double timeout_s)
+{
+    char fsw[4300], errpath[] = "/tmp/nadir-test-fswerr-XXXXXX";
+    char *argv[24];
+    int i = 0, k, fd, rc;
+    pid_t pid;
+    FILE *f;
+    size_t got;
+    snprintf(fsw, sizeof fsw, "%s/nadir-fsw", g_bin);
+    argv[i++] = fsw;
+    argv[i++] = (char *)(uintptr_t)SCN;
+    argv[i++] = (char *)(uintptr_t)"--duration";
+    argv[i++] = (char *)(uintptr_t)"2";
+    for (k = 0; k < n_extra && i < 22; k++) {
+        argv[i++] = (char *)(uintptr_t)extra[k];
+    }
+    argv[i] = NULL;
+    fd = mkstemp(errpath);
+    if (fd < 0) {
+        return -1;
+    }
+    pid = fork();
+    if (pid == 0) {
+        dup2(fd, STDERR_FILENO);
+        execv(argv[0], argv);
+        _exit(127);
+    }
+    close(fd);
+    rc = wait_exit(pid, timeout_s);
+    err[0] = '\0';
+    f = fopen(errpath, "r");
+    if (f != NULL) {
+        got = fread(err, 1, err_len - 1, f);
+        err[got] = '\0';
+        fclose(f);
+    }
+    remove(errpath);
+    return rc;
+}
+
+/* ---- nadir-fsw refuses to start without a good key; --insecure is loud ---- */
+static void test_fsw_keys(void)
+{
+    char err[4096], hex[2 * NADIR_KEY_LEN + 1], p[160], a[600];
+    const char *ex[6];
+    sink_t sk;
+    lcm_t *l;
+    pid_t pid;
+    int rc, i;
+
+    (void)sodium_bin2hex(hex, sizeof hex, g_ring.key[0], NADIR_KEY_LEN);
+    /* no key, no --insecure: exit 2 before touching the bus */
+    rc = fsw_try(ex, 0, err, sizeof err, 20.0);
+    CHECK_EQ_INT(rc, 2);
+    CHECK(strstr(err, "no command key") != NULL);
+    /* a key file others can read; a symlink to the key; a directory */
+    snprintf(p, sizeof p, "%s/open.key", g_key_dir);
+    snprintf(a, sizeof a, "cp '%s' '%s' && chmod 644 '%s'", g_key_path, p, p);
+    CHECK(system(a) == 0);
+    ex[0] = "--key-file";
+    ex[1] = p;
+    rc = fsw_try(ex, 2, err, sizeof err, 20.0);
+    CHECK_EQ_INT(rc, 2);
+    CHECK(strstr(err, "group or others") != NULL && strstr(err, hex) == NULL);
+    snprintf(p, sizeof p, "%s/link.key", g_key_dir);
+    CHECK(symlink(g_key_path, p) == 0);
+    rc = fsw_try(ex, 2, err, sizeof err, 20.0);
+    CHECK_EQ_INT(rc, 2);
+    CHECK(strstr(err, "symbolic link") != NULL && strstr(err, hex) == NULL);
+    ex[1] = "/dev/zero";
+    rc = fsw_try(ex, 2, err, sizeof err, 20.0);
+    CHECK_EQ_INT(rc, 2);
+    CHECK(strstr(err, "not a regular file") != NULL);
+    ex[1] = g_key_path;
+    ex[2] = "--insecure";
+    rc = fsw_try(ex, 3, err, sizeof err, 20.0);
+    CHECK_EQ_INT(rc, 2);
+    CHECK(strstr(err, "choose one") != NULL);
+
+    /* --insecure: runs, and says so at the start, in every state and event */
+    {
+        char fsw[4300];
+        char *argv[16];
+        int k = 0;
+        snprintf(fsw, sizeof fsw, "%s/nadir-fsw", g_bin);
+        argv[k++] = fsw;
+        argv[k++] = (char *)(uintptr_t)SCN;
+        argv[k++] = (char *)(uintptr_t)"--realtime";
+        argv[k++] = (char *)(uintptr_t)"--duration";
+        argv[k++] = (char *)(uintptr_t)"60";
+        argv[k++] = (char *)(uintptr_t)"--rate";
+        argv[k++] = (char *)(uintptr_t)"10";
+        argv[k++] = (char *)(uintptr_t)"--chan-state";
+        argv[k++] = (char *)(uintptr_t)"I_STATE";
+        argv[k++] = (char *)(uintptr_t)"--chan-event";
+        argv[k++] = (char *)(uintptr_t)"I_EVENT";
+        argv[k++] = (char *)(uintptr_t)"--insecure";
+        argv[k] = NULL;
+        memset(&sk, 0, sizeof sk);
+        l = lcm_create(NULL);
+        CHECK(l != NULL);
+        if (l == NULL) {
+            return;
+        }
+        lcm_subscribe(l, "I_STATE", on_state, &sk);
+        lcm_subscribe(l, "I_EVENT", on_event, &sk);
+        pid = spawn(argv);
+        for (i = 0; i < 50 && sk.n_state < 3; i++) {
+            pump(l, 0.1);
+        }
+        CHECK(sk.n_state >= 3);
+        CHECK((sk.state.faults & NADIR_FSW_STATE_T_FAULT_INSECURE) != 0);
+        kill(pid, SIGTERM);
+        pump(l, 0.3);
+        CHECK_EQ_INT(wait_exit(pid, 5.0), 0);
+        CHECK_EQ_INT(sk.kinds[NADIR_FSW_EVENT_T_KIND_INSECURE], 1);
+        CHECK_EQ_INT(sk.kinds[NADIR_FSW_EVENT_T_KIND_STOP], 1);
+        CHECK_EQ_INT(sk.event.insecure, 1);
+        lcm_destroy(l);
+    }
+}
+
+/* ---- a flood: 20 000 authentic and 10 000 NaN commands in about 2 s into a
+ * nadir-fsw with a small receive buffer; the loop stays on time and what
+ * was lost is accounted for ---- */
+static void test_flood(void)
+{
+    char fsw[4300];
+    char *argv[24];
+    sink_t sk;
+    lcm_t *l;
+    pid_t pid;
+    nadir_wheel_command_t m;
+    int i, k = 0, n0;
+    const int n_good = 20000, n_nan = 10000;
+    int64_t seq = 0, sent = 0;
+    double t0, t_flood;
+
+    snprintf(fsw, sizeof fsw, "%s/nadir-fsw", g_bin);
+    argv[k++] = fsw;
+    argv[k++] = (char *)(uintptr_t)SCN;
+    argv[k++] = (char *)(uintptr_t)"--realtime";
+    argv[k++] = (char *)(uintptr_t)"--duration";
+    argv[k++] = (char *)(uintptr_t)"60";
+    argv[k++] = (char *)(uintptr_t)"--rate";
+    argv[k++] = (char *)(uintptr_t)"10";
+    argv[k++] = (char *)(uintptr_t)"--url";
+    argv[k++] = (char *)(uintptr_t)NADIR_LCM_NETNS_URL "&recv_buf_size=8192";
+    argv[k++] = (char *)(uintptr_t)"--chan-state";
+    argv[k++] = (char *)(uintptr_t)"F_STATE";
+    argv[k++] = (char *)(uintptr_t)"--chan-cmd";
+    argv[k++] = (char *)(uintptr_t)"F_CMD";
+    argv[k++] = (char *)(uintptr_t)"--chan-event";
+    argv[k++] = (char *)(uintptr_t)"F_EVENT";
+    argv[k++] = (char *)(uintptr_t)"--chan-status";
+    argv[k++] = (char *)(uintptr_t)"F_STATUS";
+    argv[k++] = (char *)(uintptr_t)"--key-file";
+    argv[k++] = g_key_path;
+    argv[k] = NULL;
+    memset(&sk, 0, sizeof sk);
+    l = lcm_create(NULL);
+    CHECK(l != NULL);
+    if (l == NULL) {
+        return;
+    }
+    lcm_subscribe(l, "F_STATE", on_state, &sk);
+    lcm_subscribe(l, "F_EVENT", on_event, &sk);
+    pid = spawn(argv);
+    for (i = 0; i < 50 && sk.n_state == 0; i++) {
+        pump(l, 0.1);
+    }
+    g_session = 0x1000;
+    cmd_fill(&m, ++seq, 5.0);
+    cmd_send(l, "F_CMD", &m);
+    sent++;
+    pump(l, 0.2);
+    n0 = sk.n_state;
+    t0 = fsw_mono_s();
+    for (i = 0; i < n_good + n_nan; i++) {
+        cmd_fill(&m, ++seq, 5.0);
+        if (i % 3 == 2) {
+            m.setpoint[i % 4] = NAN;
+        }
+        cmd_send(l, "F_CMD", &m);
+        sent++;
+        if (i % 500 == 499) {
+            pump(l, 0.03);
+        }
+    }
+    t_flood = fsw_mono_s() - t0;
+    pump(l, 0.5);
+    cmd_fill(&m, ++seq, 5.0);      /* the last one arrives: the count closes */
+    cmd_send(l, "F_CMD", &m);
+    sent++;
+    pump(l, 0.3);
+    kill(pid, SIGTERM);
+    pump(l, 0.5);
+    CHECK_EQ_INT(wait_exit(pid, 10.0), 0);
+    CHECK_EQ_INT(sk.kinds[NADIR_FSW_EVENT_T_KIND_STOP], 1);
+    {
+        const nadir_fsw_event_t *e = &sk.event;   /* STOP: the final counters */
+        int64_t lost = sent - e->n_cmd_received;
+        double exp_states = (fsw_mono_s() - t0) * 10.0;
+        printf("flood: %lld sent in %.2f s; nadir-fsw received %lld (accepted %lld, rejected "
+               "%lld: %lld non-finite); lost before the bridge %lld; the kernel's drop count "
+               "on its socket (all traffic of the group) %lld; seq gaps %lld; states %d "
+               "during it (%.0f due)\n",
+               (long long)sent, t_flood, (long long)e->n_cmd_received,
+               (long long)e->n_cmd_accepted, (long long)e->n_cmd_rejected,
+               (long long)e->n_rejected[NADIR_FSW_EVENT_T_REJ_NONFINITE], (long long)lost,
+               (long long)e->n_os_drops, (long long)e->n_cmd_seq_gap, sk.n_state - n0,
+               exp_states);
+        /* the kernel counts every datagram to the group it dropped on the
+         * socket (commands, and the few hundred states and events of the
+         * group): what was lost shows there */
+        CHECK(lost > 0 && e->n_os_drops > 0);
+        CHECK(e->n_os_drops <= lost + 2000 && e->n_os_drops >= lost / 2);
+        /* every seq of the session is accepted or counted as a gap */
+        CHECK_EQ_INT((long)(e->n_cmd_accepted + e->n_cmd_seq_gap), (long)seq);
+        CHECK(e->n_rejected[NADIR_FSW_EVENT_T_REJ_NONFINITE] <= n_nan);
+        CHECK_EQ_INT((long)(e->n_cmd_received - e->n_cmd_accepted - e->n_cmd_rejected), 0);
+        CHECK(sk.n_state - n0 >= (int)(0.8 * exp_states));   /* the loop kept time */
+        CHECK(e->n_events_suppressed >= 0);
+    }
     lcm_destroy(l);
 }
 
@@ -567,6 +906,7 @@ static int bench(void)
         return 1;
     }
     nadir_bridge_cfg_default(&bc);
+    bc.insecure = 1;    /* publication only: no command is taken here */
     bc.lim.n_wheels = 4;
     for (i = 0; i < 4; i++) {
         bc.lim.max_torque_N_m[i] = 0.002;
@@ -646,6 +986,8 @@ static int bench(void)
         argv[k++] = (char *)(uintptr_t)"--realtime";
         argv[k++] = (char *)(uintptr_t)"--duration";
         argv[k++] = (char *)(uintptr_t)"100";
+        argv[k++] = (char *)(uintptr_t)"--key-file";
+        argv[k++] = g_key_path;
         argv[k] = NULL;
         lcm_subscribe(l, NADIR_CHAN_STATE, on_state, &sk);
         lcm_subscribe(l, NADIR_CHAN_EVENT, on_event, &sk);
@@ -719,10 +1061,19 @@ int main(int argc, char **argv)
     snprintf(g_bin, sizeof g_bin, "%s/../bin", exe);
     setenv("LCM_DEFAULT_URL", NADIR_LCM_NETNS_URL, 1);
     signal(SIGPIPE, SIG_IGN);
+    if (key_setup() != 0) {
+        printf("FAIL no key\n0 passed, 1 failed\n");
+        return 1;
+    }
     if (is_bench) {
-        return bench();
+        int rb = bench();
+        key_teardown();
+        return rb;
     }
     test_fsw_process();
+    test_fsw_keys();
+    test_flood();
     test_loop();
+    key_teardown();
     return HARNESS_DONE();
 }
