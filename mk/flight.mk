@@ -198,9 +198,14 @@ $(FL_FZ)/obj/lcm/cmd_check.o: src/lcm/cmd_check.c $(FL_LCMGEN_STAMP) \
 	$(CLANG) $(FL_FZ_CFLAGS:-fsanitize=fuzzer,%=-fsanitize=fuzzer-no-link,%) \
 	    -D_POSIX_C_SOURCE=200809L -Isrc/lcm -Isrc/fsw -Isrc/cli -isystem $(FL_LCMGEN_C) \
 	    $$(pkg-config --cflags lcm) -c $< -o $@
-$(FL_FZ)/fuzz_lcm_cmd: tests/fuzz/fuzz_lcm_cmd.c $(FL_FZ)/obj/lcm/cmd_check.o $(FL_FZ_LCMGEN)
+$(FL_FZ)/obj/lcm/cmd_auth.o: src/lcm/cmd_auth.c $(FL_LCMGEN_STAMP) $(wildcard src/lcm/*.h)
+	@mkdir -p $(@D)
+	$(CLANG) $(FL_FZ_CFLAGS:-fsanitize=fuzzer,%=-fsanitize=fuzzer-no-link,%) \
+	    -D_POSIX_C_SOURCE=200809L -Isrc/lcm -isystem $(FL_LCMGEN_C) -c $< -o $@
+$(FL_FZ)/fuzz_lcm_cmd: tests/fuzz/fuzz_lcm_cmd.c $(FL_FZ)/obj/lcm/cmd_check.o \
+                       $(FL_FZ)/obj/lcm/cmd_auth.o $(FL_FZ_LCMGEN)
 	$(CLANG) $(FL_FZ_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/lcm -Isrc/fsw -Isrc/cli \
-	    -isystem $(FL_LCMGEN_C) $$(pkg-config --cflags lcm) $^ -lm -o $@
+	    -isystem $(FL_LCMGEN_C) $$(pkg-config --cflags lcm) $^ -lsodium -lm -o $@
 endif
 $(FL)/t/fuzz-smoke: $(FL_FUZZERS) FORCE
 	$(call fl_wrap,sh tools/fuzz.sh smoke $(FUZZ_SMOKE_RUNS) $(FL_FZ) $(FL_FUZZERS))

@@ -114,6 +114,8 @@ static int lcm_seeds(const char *dir)
         m.state_seq = 3;
         m.n_wheels = 4;
         m.timeout_s = 0.5;
+        m.session = 0x5eed + k;   /* the fuzzer signs what it decodes */
+        m.key_id = 1;
         for (i = 0; i < 4; i++) {
             m.mode[i] = modes[k];
             m.setpoint[i] = (k == 0) ? 1e-3 * (i - 1.5) : (k == 1) ? 100.0 * i : 0.0;
