@@ -10,7 +10,7 @@
  *   w_e  = Body rate relative to LVLH, Body axes
  *   tau  = -Kp e - Kd w_e,  Kp = wn^2 I, Kd = 2 zeta wn I
  *   H    = I' w_B + sum h_n a_n         total angular momentum (Body)
- *   From I' w_dot = tau_ext - sum tau_m,n a_n - w x H (CONVENTIONS.md), the
+ *   From I' w_dot = tau_ext - sum tau_m,n a_n - w x H (include/nadir/prop.h), the
  *   wheels must satisfy A tau_m = -(tau + w x H), A = [a_1 .. a_n]:
  *   tau_m = A+ (-(tau + w x H)) + tau_null,  A+ = A^T (A A^T)^-1 (least
  *   norm), and tau_null = -k_null P (J o (Omega - Omega_bias)),

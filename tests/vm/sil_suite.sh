@@ -47,6 +47,12 @@ if [ -n "$others" ]; then
 fi
 ip route add 224.0.0.0/4 dev lo 2>/dev/null || true
 
+# the run's command key (docs/security.md): 32 random bytes as 64 hex
+# characters, mode 0600, handed to nadir-ctrl and nadir-fsw by path
+key=$work/cmd.key
+( umask 077; od -An -tx1 -N32 /dev/urandom | tr -d ' \n' >"$key" )
+check '[ $(wc -c <"$key") -eq 64 ]' "the command key was not made"
+
 t0=$(date +%s)
 "$candump" -L "$ifc" >"$work/silv.log" 2>/dev/null &
 dump=$!
@@ -62,14 +68,15 @@ emu=$!
     --min-states $((DUR * STATE_HZ * 9 / 10)) --wall-s $((DUR + 40)) \
     >"$work/mon.log" 2>&1 &
 mon=$!
-"$bin/nadir-ctrl" "$scn" >"$work/ctrl.log" 2>&1 &
+"$bin/nadir-ctrl" "$scn" --key-file "$key" >"$work/ctrl.log" 2>&1 &
 ctrl=$!
 sleep 0.3
 # the sender of the command line (a no-op fault message: clear all)
 "$bin/nadir-rw-emu" --lcm-send NADIR_RW_FAULT 'clear 0'
 src=$?
 sleep 0.2
-"$bin/nadir-fsw" "$scn" --wheels "can:$ifc" --duration "$DUR" >"$work/fsw.log" 2>&1
+"$bin/nadir-fsw" "$scn" --wheels "can:$ifc" --duration "$DUR" --key-file "$key" \
+    >"$work/fsw.log" 2>&1
 frc=$?
 wait "$mon"; mrc=$?
 wait "$ctrl"; crc=$?
@@ -120,4 +127,10 @@ for m in RW1_Status RW2_Cmd RW3_HK RW4_Heartbeat NMT; do
 done
 # torque mode on the wire (the controller commands torques)
 check 'grep -q " RW1_Cmd .*Mode=2 " "$work/silv.dec"' "no torque command on the wire"
+# authenticated commands: every one the controller sent was taken, and
+# nadir-fsw never ran insecure
+check 'grep -q "commands [1-9][0-9]* accepted, 0 rejected" "$work/fsw.log"' \
+    "authenticated commands: $(grep -o 'commands [0-9]* accepted, [0-9]* rejected' "$work/fsw.log")"
+check '! grep -q INSECURE "$work/fsw.log"' "nadir-fsw ran insecure"
+rm -f "$key"
 echo "SILVCAN: $pass passed, $fail failed"
