@@ -495,6 +495,33 @@ static void test_bridge_auth(void)
     CHECK_EQ_INT((long)sk.event.n_rejected[NADIR_FSW_EVENT_T_REJ_BAD_MAC], 502);
     nadir_bridge_close(&b);
     CHECK(sodium_is_zero(b.cfg.keys.key[0], NADIR_KEY_LEN));
+
+    /* a fresh bridge whose first command has seq INT64_MAX (authentic):
+     * taken; the same again is a repeat; the controller's next session
+     * from 1 is taken (no overflow anywhere: UBSan) */
+    nadir_bridge_cfg_default(&c);
+    limits(&c.lim);
+    c.keys = g_ring;
+    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), 0);
+    nadir_keyring_wipe(&c.keys);
+    cmd(&m, SESSION + 50, INT64_MAX); sign(&m); send_m(l, &m);
+    (void)nadir_bridge_poll(&b, 50);
+    CHECK_EQ_INT((long)b.cnt.accepted, 1);
+    send_m(l, &m);
+    cmd(&m, SESSION + 50, INT64_MIN); sign(&m); send_m(l, &m);
+    (void)nadir_bridge_poll(&b, 50);
+    CHECK_EQ_INT((long)b.cnt.by_reason[NADIR_FSW_EVENT_T_REJ_SEQ_REPEATED], 1);
+    CHECK_EQ_INT((long)b.cnt.by_reason[NADIR_FSW_EVENT_T_REJ_SEQ_STALE], 1);
+    {
+        struct timespec ts = {0, 2000000};
+        nanosleep(&ts, NULL);
+    }
+    cmd(&m, SESSION + 51, 1); sign(&m); send_m(l, &m);
+    (void)nadir_bridge_poll(&b, 50);
+    CHECK_EQ_INT((long)b.cnt.accepted, 2);
+    CHECK_EQ_INT((long)b.last_seq, 1);
+    CHECK_EQ_INT((long)b.cnt.seq_gap, 0);
+    nadir_bridge_close(&b);
     lcm_destroy(l);
 }
 

@@ -358,8 +358,9 @@ static void on_cmd(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
         return;
     }
     b->cnt.accepted++;
-    if (b->session == info.session && info.seq > b->last_seq + 1) {
-        /* within the window: no overflow */
+    if (b->session != 0 && b->session == info.session && info.seq - b->last_seq > 1) {
+        /* same session: seq > last_seq >= 1, no overflow; the step is at
+         * most the window */
         b->cnt.seq_gap += info.seq - b->last_seq - 1;
     }
     b->session = info.session;
