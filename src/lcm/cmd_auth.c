@@ -13,15 +13,16 @@
 
 #include <sodium.h>
 
-#if NADIR_KEY_LEN != crypto_auth_KEYBYTES || NADIR_MAC_LEN != crypto_auth_BYTES
-#error "crypto_auth sizes differ from NADIR_KEY_LEN / NADIR_MAC_LEN"
-#endif
-
 /* key file: 64 hex characters and at most one newline */
 #define KEY_HEX_LEN (2 * NADIR_KEY_LEN)
 
 int nadir_auth_init(void)
 {
+    /* the library's sizes are those of the message (checked where the
+     * library is, not where it was built against) */
+    if (crypto_auth_keybytes() != NADIR_KEY_LEN || crypto_auth_bytes() != NADIR_MAC_LEN) {
+        return -1;
+    }
     return sodium_init() < 0 ? -1 : 0;
 }
 
