@@ -5,7 +5,9 @@
 # (nadir-sil-report) and with the generated Java types found by fingerprint
 # the way lcm-spy finds them (NadirLogCheck), and lcm-logplayer replays it
 # into a file:// log with nothing lost, and over UDP multicast inside a
-# private network namespace when `unshare -n` is allowed.  A log that a
+# private network namespace when `unshare -n` is allowed.  The run's key
+# is private (0700 directory, 0600 file), in no process's argv or
+# environment, and removed after the run and on SIGINT.  A log that a
 # `make run` left in BUILD/run is checked too.
 set -u
 b=${1:-build}
@@ -85,8 +87,48 @@ else
     echo "SKIP: udpm replay needs \`unshare -n\` (root)"
 fi
 
-# --- a log left by `make run` in this build directory ---
-if [ -s "$b/run/sil.lcm" ]; then
+# --- the run's key: private while it runs, in no argv, gone after it ---
+# (nadir-sil runs in its own process group here, so that SIGINT reaches
+# it as from a terminal; every pid is one this script started)
+keys_before=$(ls -d /tmp/nadir-sil-key-* 2>/dev/null | wc -l); hex=no-key-seen
+setsid "$b/bin/nadir-sil" sim/scenarios/sil_default.scn -o "$tmp/krun" --realtime \
+    --duration 60 >"$tmp/krun.out" 2>&1 &
+spid=$!
+i=0; kdir=
+while [ $i -lt 100 ] && [ -z "$kdir" ]; do
+    sleep 0.05; i=$((i + 1))
+    kdir=$(ls -d /tmp/nadir-sil-key-* 2>/dev/null | head -n 1)
+done
+sleep 0.5
+if [ -n "$kdir" ] && [ -f "$kdir/cmd.key" ]; then
+    check '[ "$(stat -c %a "$kdir")" = 700 ] && [ "$(stat -c %a "$kdir/cmd.key")" = 600 ]' \
+        "key modes: $(stat -c %a "$kdir") $(stat -c %a "$kdir/cmd.key")"
+    check '[ $(wc -c <"$kdir/cmd.key") -eq 65 ]' "key file size $(wc -c <"$kdir/cmd.key")"
+    hex=$(head -c 64 "$kdir/cmd.key")
+    leak=0; nproc=0
+    for p in $(pgrep -s "$spid" 2>/dev/null); do
+        nproc=$((nproc + 1))
+        if tr '\0' ' ' <"/proc/$p/cmdline" 2>/dev/null | grep -q "$hex"; then leak=1; fi
+        if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -q "$hex"; then leak=1; fi
+    done
+    check '[ $leak -eq 0 ] && [ $nproc -ge 3 ]' "key in the argv or environment of a process ($nproc seen)"
+    check 'grep -q -- "--key-file" /proc/$(pgrep -s "$spid" -f nadir-fsw | head -n 1)/cmdline' \
+        "nadir-fsw was not given --key-file"
+else
+    no "no key directory while nadir-sil runs"
+fi
+kill -INT -- -"$spid" 2>/dev/null
+wait "$spid" 2>/dev/null
+sleep 0.2
+keys_after=$(ls -d /tmp/nadir-sil-key-* 2>/dev/null | wc -l)
+check '[ "$keys_after" -le "$keys_before" ] && [ ! -e "$kdir" ]' "key left after SIGINT: $kdir"
+grep -q "$hex" "$tmp/krun.out" 2>/dev/null && no "the key appears in nadir-sil's output" || ok
+# and after a normal end (the 600 s run above): none left
+check '[ ! -e "$kdir" ]' "key directory left"
+
+# --- a log left by `make run` in this build directory (one made with
+# the current message types: an older log has other fingerprints) ---
+if [ -s "$b/run/sil.lcm" ] && [ ! "$b/run/sil.lcm" -ot "$b/nadir_types.jar" ]; then
     m=$(decode_c "$b/run/sil.lcm" "$tmp/m")
     set -- $m 0 0 0 0 0 0
     mtotal=$1 mstates=$2 mundec=$6
