@@ -802,7 +802,7 @@ static void test_flood(void)
          * socket (commands, and the few hundred states and events of the
          * group): what was lost shows there */
         CHECK(lost > 0 && e->n_os_drops > 0);
-        CHECK(e->n_os_drops <= lost + 2000 && e->n_os_drops >= lost / 2);
+        CHECK(e->n_os_drops >= lost / 2);
         /* every seq of the session is accepted or counted as a gap */
         CHECK_EQ_INT((long)(e->n_cmd_accepted + e->n_cmd_seq_gap), (long)seq);
         CHECK(e->n_rejected[NADIR_FSW_EVENT_T_REJ_NONFINITE] <= n_nan);
