@@ -292,6 +292,12 @@ static void test_loop(void)
     o.lockstep = 1;
     o.duration_s = 400.0;
     nadir_bridge_cfg_default(&bc);
+    {
+        /* authenticated, as make run: a key both sides hold */
+        unsigned char key[NADIR_KEY_LEN];
+        memset(key, 0x5a, sizeof key);
+        CHECK_EQ_INT(nadir_keyring_add(&bc.keys, 1, key, NULL), 0);
+    }
     l = lcm_create("memq://");
     CHECK(l != NULL);
     if (l == NULL) {
@@ -353,6 +359,7 @@ static void test_realtime(void)
     o.realtime = 1;
     o.duration_s = 2.0;
     nadir_bridge_cfg_default(&bc);
+    bc.insecure = 1;    /* pacing only: no command is sent */
     CHECK_EQ_INT(fsw_init(&f, &g_cfg, &o, &bc, l, stderr), 0);
     w0 = fsw_mono_s();
     for (k = 0; k < 100 && rc > 0; k++) {
