@@ -45,7 +45,7 @@ LCM_LIB_OBJ := $(patsubst %.c,$(B)/obj/lcm/%.o,$(LCM_LIB_SRC))
 # the wheel-bus driver (mk/can.mk) is the fsw's can:IFACE backend
 LCM_LIBS := $(B)/libnadir_fsw.a $(B)/liblcmtypes.a $(B)/libnadir_cli.a \
             $(B)/libnadir_can.a $(B)/libnadir.a
-LCM_LDLIBS := $(LCM_PKG_LIBS) -lm
+LCM_LDLIBS := $(LCM_PKG_LIBS) -lsodium -lm
 
 LCM_BINS := $(B)/bin/nadir-fsw $(B)/bin/nadir-ctrl $(B)/bin/nadir-sil \
             $(B)/bin/nadir-sil-report
@@ -125,5 +125,6 @@ spy: $(NADIR_TYPES_JAR)
 	java -Djava.net.preferIPv4Stack=true -cp $(LCM_JAR):$(JCHART_JAR):$(NADIR_TYPES_JAR) \
 	    lcm.spy.Spy $(if $(LCM_URL),--lcm-url='$(LCM_URL)')
 
-bench-lcm: all $(B)/tests/test_lcm_net
+bench-lcm: all $(B)/tests/test_lcm_net $(B)/tests/test_lcm_auth
 	$(B)/tests/test_lcm_net --bench
+	$(B)/tests/test_lcm_auth --bench
