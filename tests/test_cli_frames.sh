@@ -157,7 +157,7 @@ bad frames "'--xp-rad': '1e-6,' is not a number" --mjd-utc $T --xp-rad 1e-6,
 bad frames "'--mjd-utc': 'nan' is not a finite number" --mjd-utc nan
 bad frames "'--dut1-s': 'inf' is not a finite number" --mjd-utc $T --dut1-s inf
 bad frames "'--r-icrf-m': '-inf' is not a finite number" --mjd-utc $T --r-icrf-m 1 -inf 0 --v-icrf-m-s 0 1 0
-bad frames "'--site': '1e999' is not a finite number" --mjd-utc $T --site 0 0 1e999
+bad frames "'--site': '1e999' is too large for a double" --mjd-utc $T --site 0 0 1e999
 bad frames "'--mjd-utc': given twice" --mjd-utc $T --mjd-utc $T
 bad frames "'--site': given twice" --mjd-utc $T --site 0 0 0 --site 0 0 0
 bad frames "'--r-icrf-m' needs '--v-icrf-m-s'" --mjd-utc $T --r-icrf-m 7e6 0 0

@@ -618,17 +618,61 @@ static void test_gfc_valid(void)
         CHECK_EQ_INT(g_model.degree, 1);
     }
 
-    /* A line need not be NUL-terminated; a NUL ends it early. */
+    /* A line need not be NUL-terminated: len bytes are read, no more. */
     {
         char buf[64];
         CHECK_EQ_INT(nadir_gfc_begin(&g_parser, 0), NADIR_OK);
         memcpy(buf, "radius 6378137.0XXXX", 20);
         CHECK_EQ_INT(nadir_gfc_line(&g_parser, buf, 16), NADIR_OK);
         CHECK_NEAR(g_parser.work.radius_m, 6378137.0, 0.0);
-        memcpy(buf, "max_degree 3\0garbage", 21);
-        CHECK_EQ_INT(nadir_gfc_line(&g_parser, buf, 21), NADIR_OK);
-        CHECK_EQ_INT(g_parser.max_degree, 3);
         CHECK_EQ_INT(nadir_gfc_line(&g_parser, NULL, 0), NADIR_OK);
+    }
+
+    /* A NUL byte anywhere in a line (header or data, at every position,
+     * before or after the newline) is ENUL on that line; the parser's model
+     * is unchanged by the refused line and finish writes nothing. */
+    {
+        static const char *const pre[] = {"earth_gravity_constant 3.986004415e14",
+                                          "radius 6378136.3", "max_degree 2",
+                                          "end_of_head"};
+        static const char *const lines[] = {"max_degree 3\n", "gfc 2 0 -0.484e-3 0\n"};
+        size_t li, pos, tried = 0, refused = 0;
+        for (li = 0; li < 2; li++) {
+            const char *l = lines[li];
+            size_t len = strlen(l);
+            for (pos = 0; pos < len; pos++) {
+                char buf[64];
+                size_t i, npre = (li == 0) ? 2 : 4;
+                nadir_gravity_model_t before_work;
+                uint8_t before_seen[sizeof g_parser.seen];
+                CHECK_EQ_INT(nadir_gfc_begin(&g_parser, 2), NADIR_OK);
+                for (i = 0; i < npre; i++) {
+                    (void)nadir_gfc_line(&g_parser, pre[i], strlen(pre[i]));
+                }
+                CHECK_EQ_INT(g_parser.error, NADIR_GFC_OK);
+                memcpy(&before_work, &g_parser.work, sizeof before_work);
+                memcpy(before_seen, g_parser.seen, sizeof before_seen);
+                memcpy(buf, l, len);
+                buf[pos] = '\0';
+                tried++;
+                if (nadir_gfc_line(&g_parser, buf, len) == NADIR_EINVAL
+                    && g_parser.error == NADIR_GFC_ENUL
+                    && g_parser.error_line == g_parser.line
+                    && memcmp(&before_work, &g_parser.work, sizeof before_work) == 0
+                    && memcmp(before_seen, g_parser.seen, sizeof before_seen) == 0) {
+                    refused++;
+                }
+                memset(&g_model2, 0x5a, sizeof g_model2);
+                memcpy(&g_model, &g_model2, sizeof g_model);
+                CHECK_EQ_INT(nadir_gfc_finish(&g_parser, &g_model), NADIR_EINVAL);
+                CHECK(memcmp(&g_model, &g_model2, sizeof g_model) == 0);
+            }
+        }
+        printf("     NUL bytes: %zu lines tried, %zu refused with ENUL, state unchanged\n",
+               tried, refused);
+        CHECK(tried == strlen(lines[0]) + strlen(lines[1]));
+        CHECK_EQ_INT(refused, tried);
+        CHECK(strcmp(nadir_gfc_error_str(NADIR_GFC_ENUL), "NUL byte in the line") == 0);
     }
 }
 

@@ -287,7 +287,8 @@ typedef enum {
     NADIR_GFC_EMISSING,      /**< a coefficient up to the requested degree
                                   never appeared (error_n, error_m) */
     NADIR_GFC_ENOHEAD,       /**< the input ended before end_of_head */
-    NADIR_GFC_EDONE          /**< a line fed after nadir_gfc_finish */
+    NADIR_GFC_EDONE,         /**< a line fed after nadir_gfc_finish */
+    NADIR_GFC_ENUL           /**< a NUL byte in a line */
 } nadir_gfc_error_t;
 
 /**
@@ -337,9 +338,10 @@ nadir_status_t nadir_gfc_begin(nadir_gfc_parser_t *parser, int degree);
  * Feed the next line of the file.
  *
  * Given:
- *   line       the text of the line (need not be NUL-terminated; a
- *              trailing "\n", "\r\n" and a NUL end it)
- *   len        its length in bytes
+ *   line       the text of the line (need not be NUL-terminated): its
+ *              len bytes, of which a trailing "\n" or "\r\n" is dropped
+ *   len        its length in bytes; a NUL byte among them is an error
+ *              (ENUL): pass the line's length, not a buffer's size
  * Returned:
  *   parser     updated; on the first error, error, error_line, error_n,
  *              error_m are set and every later line is ignored
@@ -348,7 +350,7 @@ nadir_status_t nadir_gfc_begin(nadir_gfc_parser_t *parser, int degree);
  *                 a blank line, a coefficient above the requested degree)
  *   NADIR_EINVAL  parser NULL, line NULL with len > 0; or the file is
  *                 malformed (error ELONG, EHEADER, ENORM, EMISSING_KEY,
- *                 ESYNTAX, EUNSUPPORTED, EDUPLICATE, EDONE)
+ *                 ESYNTAX, EUNSUPPORTED, EDUPLICATE, EDONE, ENUL)
  *   NADIR_ERANGE  a degree or order out of range (error EDEGREE)
  *   Once an error is recorded, every later call returns the same status.
  * Notes:

@@ -15,7 +15,8 @@
  * is checked, and everything computed, before anything is printed: on bad
  * input a message naming the option goes to stderr, the exit status is 2
  * and stdout stays empty.  Numbers are parsed strictly: strtod must
- * consume the whole argument and the value must be finite.
+ * consume the whole argument and the value must be finite and normal (or
+ * zero): an overflow or an underflow is an error, not a rounded value.
  */
 #include <ctype.h>
 #include <math.h>
@@ -25,6 +26,7 @@
 #include <string.h>
 
 #include "commands.h"
+#include "input.h"
 #include "nadir/earth.h"
 #include "nadir/ephem.h"
 #include "nadir/geo.h"
@@ -84,26 +86,20 @@ static int bad(const char *cmd, const char *fmt, ...)
     return 2;
 }
 
-/* 0 when s is a whole finite number (strtod consumes all of it, no
- * leading space); 1 not a number; 2 a number but not finite. */
-static int number(const char *s, double *out)
+/* NUM_OK when s is one whole number (strtod consumes all of it, no
+ * leading space) that is finite and normal or zero; else why not. */
+static num_class_t number(const char *s, double *out)
 {
-    char *end;
-    double x;
+    const char *end;
+    num_class_t c;
     if (*s == '\0' || isspace((unsigned char)*s)) {
-        return 1;
+        return NUM_NOT_A_NUMBER;
     }
-    x = strtod(s, &end);
-    if (end == s || *end != '\0') {
-        return 1;
+    c = cli_number(s, &end, out);
+    if (c != NUM_NOT_A_NUMBER && *end != '\0') {
+        return NUM_NOT_A_NUMBER;
     }
-    /* Overflow gives +-HUGE_VAL (infinite); underflow a tiny or zero value,
-     * which is the nearest double and accepted. */
-    if (!isfinite(x)) {
-        return 2;
-    }
-    *out = x;
-    return 0;
+    return c;
 }
 
 /* Parse argv[1..argc-1] against the options.  Returns 0 done, 1 help
@@ -128,7 +124,7 @@ static int parse_opts(const char *cmd, int argc, char **argv, opt_t *opts,
             }
         }
         if (o == NULL) {
-            if (last != NULL && number(a, &x) != 1) {
+            if (last != NULL && number(a, &x) != NUM_NOT_A_NUMBER) {
                 return bad(cmd, "option '%s': takes %zu number%s; extra argument '%s'",
                            last->name, last->n, last->n == 1 ? "" : "s", a);
             }
@@ -142,7 +138,7 @@ static int parse_opts(const char *cmd, int argc, char **argv, opt_t *opts,
         }
         for (k = 0; k < o->n; k++) {
             const char *s;
-            int r;
+            num_class_t r;
             if (i + 1 + (int)k >= argc || strncmp(argv[i + 1 + (int)k], "--", 2) == 0) {
                 return bad(cmd, "option '%s': needs %zu number%s, got %zu", o->name,
                            o->n, o->n == 1 ? "" : "s", k);
@@ -150,11 +146,8 @@ static int parse_opts(const char *cmd, int argc, char **argv, opt_t *opts,
             s = argv[i + 1 + (int)k];
             o->txt[k] = s;
             r = number(s, &o->v[k]);
-            if (r == 1) {
-                return bad(cmd, "option '%s': '%s' is not a number", o->name, s);
-            }
-            if (r == 2) {
-                return bad(cmd, "option '%s': '%s' is not a finite number", o->name, s);
+            if (r != NUM_OK) {
+                return bad(cmd, "option '%s': '%s' is %s", o->name, s, cli_number_why(r));
             }
         }
         o->given = 1;
@@ -209,6 +202,8 @@ static int frames_compute(opt_t *o, frames_out_t *out)
     nadir_time_t t;
 
     out->flags = 0;
+    /* The int32_t cast runs only after nadir_time_from_mjd_utc accepted
+     * mjd, i.e. within NADIR_TIME_MJD_MIN..MAX: it is defined. */
     if (nadir_time_from_mjd_utc(mjd, &t, &out->flags) != NADIR_OK
         || nadir_time_tai_minus_utc((int32_t)floor(mjd), &out->dat_s, &out->flags)
                != NADIR_OK) {

@@ -12,11 +12,15 @@
 #include "scenario.h"
 
 #include <ctype.h>
+#include <limits.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
+
+#include "input.h"
 
 enum {
     K_EPOCH, K_DURATION, K_STEP, K_OUTPUT, K_GM, K_GRAVITY, K_R, K_V, K_MASS,
@@ -49,6 +53,14 @@ static const int key_required[K_COUNT] = {
 /** Longest path of a gravity_file after joining it to the scenario's
  *  directory, bytes. */
 #define SCN_MAX_PATH (2 * SCN_MAX_LINE + 2)
+/** Limits of a gravity_file: the whole EGM2008 file to degree 2190 (about
+ *  2.4 million lines, 230 MB) fits. */
+#define SCN_GFC_MAX_BYTES (512ULL * 1024 * 1024)
+#define SCN_GFC_MAX_LINES 8000000UL
+/** Most steps and most steps between two output rows. */
+#define SCN_MAX_STEPS 1e9
+/** Shortest step, s: steps are whole nanoseconds of TT. */
+#define SCN_MIN_STEP_S 1e-9
 
 typedef struct {
     const char *name;
@@ -96,8 +108,9 @@ int scn_numbers(const char *v, double *out, size_t nmin, size_t n,
     size_t k = 0;
     const char *p = v;
     while (*p != '\0') {
-        char *end;
-        double x;
+        const char *end;
+        double x = 0.0;
+        num_class_t cls;
         while (isspace((unsigned char)*p)) {
             p++;
         }
@@ -108,14 +121,12 @@ int scn_numbers(const char *v, double *out, size_t nmin, size_t n,
             *why = "too many numbers";
             return -1;
         }
-        errno = 0;
-        x = strtod(p, &end);
-        if (end == p || (*end != '\0' && !isspace((unsigned char)*end))) {
-            *why = "not a number";
-            return -1;
+        cls = cli_number(p, &end, &x);
+        if (cls != NUM_NOT_A_NUMBER && *end != '\0' && !isspace((unsigned char)*end)) {
+            cls = NUM_NOT_A_NUMBER;
         }
-        if (!isfinite(x) || errno == ERANGE) {
-            *why = "not a finite number";
+        if (cls != NUM_OK) {
+            *why = cli_number_why(cls);
             return -1;
         }
         out[k++] = x;
@@ -570,17 +581,24 @@ static int check_time(pctx_t *c, scn_t *s)
     if (!given(c, K_OUTPUT)) {
         s->output_s = s->step_s;
     }
+    if (s->step_s < SCN_MIN_STEP_S) {
+        return fail(c, c->line[K_STEP], K_STEP,
+                    "%.17g s is below %g s: steps are whole nanoseconds of TT "
+                    "(step_s must be >= %g s)", s->step_s, SCN_MIN_STEP_S, SCN_MIN_STEP_S);
+    }
     ratio = s->duration_s / s->step_s;
-    if (fabs(ratio - floor(ratio + 0.5)) > 1e-9 * ratio || ratio > 1e9) {
+    if (!(ratio <= SCN_MAX_STEPS) || fabs(ratio - floor(ratio + 0.5)) > 1e-9 * ratio) {
         return fail(c, c->line[K_DURATION], K_DURATION,
-                    "must be a whole number of step_s (%.17g / %.17g = %.17g)",
+                    "must be a whole number of step_s, at most %g steps "
+                    "(%.17g / %.17g = %.17g)", SCN_MAX_STEPS,
                     s->duration_s, s->step_s, ratio);
     }
-    s->n_steps = (long)floor(ratio + 0.5);
+    s->n_steps = (long)floor(ratio + 0.5);    /* 1 .. 1e9: checked above */
     ratio = s->output_s / s->step_s;
-    if (ratio < 0.5 || fabs(ratio - floor(ratio + 0.5)) > 1e-9 * ratio) {
+    if (ratio < 0.5 || ratio > SCN_MAX_STEPS || fabs(ratio - floor(ratio + 0.5)) > 1e-9 * ratio) {
         return fail(c, c->line[K_OUTPUT], K_OUTPUT,
-                    "must be a whole multiple of step_s (%.17g / %.17g = %.17g)",
+                    "must be a whole multiple of step_s, 1 to %g times it "
+                    "(%.17g / %.17g = %.17g)", SCN_MAX_STEPS,
                     s->output_s, s->step_s, ratio);
     }
     s->output_every = (long)floor(ratio + 0.5);
@@ -600,6 +618,8 @@ static int gfc_path(const pctx_t *c, char *out, size_t size)
     int n;
     if (c->gfc_path[0] == '/' || slash == NULL || strcmp(c->name, "-") == 0) {
         n = snprintf(out, size, "%s", c->gfc_path);
+    } else if ((size_t)(slash - c->name) >= size) {
+        return -1;     /* (and the int of %.*s below cannot overflow) */
     } else {
         n = snprintf(out, size, "%.*s/%s", (int)(slash - c->name), c->name, c->gfc_path);
     }
@@ -609,39 +629,54 @@ static int gfc_path(const pctx_t *c, char *out, size_t size)
 /* Read an ICGEM file into s->cfg.field to degree s->cfg.degree. */
 static int load_gfc(const pctx_t *c, scn_t *s)
 {
-    char path[SCN_MAX_PATH];
-    char buf[NADIR_GFC_MAX_LINE + 3];   /* a too-long line still shows */
+    /* NADIR_GFC_MAX_LINE + 1: a '\r' before the '\n' is the parser's to
+     * drop; it checks the length without it */
+    static const in_limits_t lim = {NADIR_GFC_MAX_LINE + 1, SCN_GFC_MAX_LINES,
+                                    SCN_GFC_MAX_BYTES};
+    char path[SCN_MAX_PATH], why[IN_WHY_LEN + SCN_MAX_PATH];
     nadir_gfc_parser_t *ps;
     nadir_gravity_model_t *model;
-    FILE *f;
-    int rc = 0, rd_err;
+    in_t *rd;
+    int rc = 0, fd, got;
+    size_t len = 0;
     long lg = c->line[K_GFILE];
 
     if (gfc_path(c, path, sizeof path) != 0) {
         return fail(c, lg, K_GFILE, "path too long");
     }
-    f = fopen(path, "r");
-    if (f == NULL) {
-        return fail(c, lg, K_GFILE, "cannot open '%s': %s", path, strerror(errno));
+    fd = in_open(path, why, sizeof why);
+    if (fd < 0) {
+        return fail(c, lg, K_GFILE, "%s", why);
     }
     ps = malloc(sizeof *ps);
     model = malloc(sizeof *model);
-    if (ps == NULL || model == NULL || nadir_gfc_begin(ps, s->cfg.degree) != NADIR_OK) {
+    rd = malloc(sizeof *rd);
+    if (ps == NULL || model == NULL || rd == NULL
+        || nadir_gfc_begin(ps, s->cfg.degree) != NADIR_OK) {
         free(ps);
         free(model);
-        fclose(f);
+        free(rd);
+        close(fd);
         return fail(c, lg, K_GFILE, "out of memory");
     }
-    /* bound: the file's lines; the parser ignores nothing after an error */
-    while (fgets(buf, sizeof buf, f) != NULL) {
-        if (nadir_gfc_line(ps, buf, strlen(buf)) != NADIR_OK) {
+    if (in_init(rd, fd, NULL, &lim) != 0) {
+        rc = fail(c, lg, K_GFILE, "'%s': %s", path, rd->why);
+        goto out;
+    }
+    /* bound: SCN_GFC_MAX_LINES (in_line stops there); the parser ignores
+     * nothing after an error */
+    while ((got = in_line(rd, &len)) == 1) {
+        if (nadir_gfc_line(ps, rd->buf, len) != NADIR_OK) {
             break;
         }
     }
-    rd_err = ferror(f);
-    fclose(f);
-    if (rd_err) {
-        rc = fail(c, lg, K_GFILE, "read error on '%s'", path);
+    if (got < 0 && rd->err_long) {
+        rc = fail(c, lg, K_GFILE, "%s:%lu: %s (over %d characters)", path, rd->err_line,
+                  nadir_gfc_error_str(NADIR_GFC_ELONG), NADIR_GFC_MAX_LINE);
+    } else if (got < 0 && rd->err_line > 0) {
+        rc = fail(c, lg, K_GFILE, "%s:%lu: %s", path, rd->err_line, rd->why);
+    } else if (got < 0) {
+        rc = fail(c, lg, K_GFILE, "'%s': %s", path, rd->why);
     } else if (ps->error == NADIR_GFC_OK && nadir_gfc_finish(ps, model) == NADIR_OK) {
         s->cfg.field = *model;
     } else if (ps->error == NADIR_GFC_EDEGREE && !ps->in_data) {
@@ -655,6 +690,9 @@ static int load_gfc(const pctx_t *c, scn_t *s)
         rc = fail(c, lg, K_GFILE, "%s:%lu: %s", path, ps->error_line,
                   nadir_gfc_error_str(ps->error));
     }
+out:
+    close(fd);
+    free(rd);
     free(ps);
     free(model);
     return rc;
@@ -981,7 +1019,8 @@ static int trial_step(const pctx_t *c, const scn_t *s)
     } else if (scn_env(s, st, &work, &env) != 0
                || (rc = nadir_prop_step(p, st, env, &s->cmd, s->step_s)) < 0) {
         out = fail(c, 0, -1, "the first step fails (%s): the models cannot be "
-                   "evaluated at the initial state", nadir_status_str(rc));
+                   "evaluated at the initial state with step_s = %.17g s",
+                   nadir_status_str(rc), s->step_s);
     }
     free(p);
     free(st);
@@ -1046,12 +1085,13 @@ int scn_env(const scn_t *s, const nadir_state_t *st, nadir_env_t *work,
 
 int scn_parse(FILE *in, const char *name, scn_t *s, FILE *err)
 {
+    static const in_limits_t lim = {SCN_MAX_LINE, SCN_MAX_LINES, SCN_MAX_BYTES};
     pctx_t *c;
-    char buf[SCN_MAX_LINE + 2];
+    in_t *rd;
     double wheel_torque[NADIR_MAX_WHEELS];
-    size_t n_wheel_torque = 0;
+    size_t n_wheel_torque = 0, len = 0;
     long ln = 0;
-    int rc = -1;
+    int rc = -1, got;
 
     memset(s, 0, sizeof *s);
     nadir_prop_cfg_default(&s->cfg);
@@ -1059,25 +1099,30 @@ int scn_parse(FILE *in, const char *name, scn_t *s, FILE *err)
     s->env.solar_flux_W_m2 = NADIR_SOLAR_FLUX_1AU_W_M2;
     s->sc.mass_kg = 1.0;
     c = calloc(1, sizeof *c);
-    if (c == NULL) {
+    rd = malloc(sizeof *rd);
+    if (c == NULL || rd == NULL) {
         fprintf(err, "%s: out of memory\n", name);
+        free(c);
+        free(rd);
         return -1;
     }
     c->name = name;
     c->err = err;
-    while (fgets(buf, sizeof buf, in) != NULL) {
+    /* the stream is unread: its descriptor, when it has one, starts at
+     * the same place */
+    if (in_init(rd, fileno(in), in, &lim) != 0) {
+        fail(c, 0, -1, "%s", rd->why);
+        goto out;
+    }
+    /* bound: SCN_MAX_LINES lines (in_line stops there) */
+    while ((got = in_line(rd, &len)) == 1) {
         char *line, *eq, *key, *val, *hash;
-        size_t len = strlen(buf);
-        ln++;
-        if (len > SCN_MAX_LINE || (len == SCN_MAX_LINE + 1 && buf[len - 1] != '\n')) {
-            fail(c, ln, -1, "line longer than %d bytes", SCN_MAX_LINE);
-            goto out;
-        }
-        hash = strchr(buf, '#');
+        ln = (long)rd->line;
+        hash = strchr(rd->buf, '#');
         if (hash != NULL) {
             *hash = '\0';
         }
-        line = scn_trim(buf);
+        line = scn_trim(rd->buf);
         if (*line == '\0') {
             continue;
         }
@@ -1097,12 +1142,13 @@ int scn_parse(FILE *in, const char *name, scn_t *s, FILE *err)
             goto out;
         }
     }
-    if (ferror(in)) {
-        fail(c, 0, -1, "read error");
+    if (got < 0) {
+        fail(c, (long)rd->err_line, -1, "%s", rd->why);
         goto out;
     }
     rc = finish(c, s, wheel_torque, n_wheel_torque);
 out:
+    free(rd);
     free(c);
     return rc;
 }

@@ -12,8 +12,13 @@
 
 #include "nadir/nadir.h"
 
-/** Longest accepted line, bytes (longer lines are an error). */
+/** Longest accepted line, bytes without its newline (longer lines are an
+ *  error). */
 #define SCN_MAX_LINE 4096
+/** Most lines of a scenario. */
+#define SCN_MAX_LINES 65536UL
+/** Largest scenario, bytes. */
+#define SCN_MAX_BYTES (1024ULL * 1024)
 
 typedef struct {
     double epoch_mjd_utc;
@@ -47,7 +52,10 @@ int scn_numbers(const char *v, double *out, size_t nmin, size_t n,
 char *scn_trim(char *s);
 
 /**
- * Parse and check a scenario from an open stream.  On error writes one
+ * Parse and check a scenario from an open, unread stream (read through its
+ * descriptor when it has one: a regular file of at most SCN_MAX_BYTES, a
+ * pipe or a fifo, with the limits of input.h; a NUL byte, a line over
+ * SCN_MAX_LINE bytes or more than SCN_MAX_LINES lines is an error).  On error writes one
  * message "NAME:LINE: key 'KEY': reason" (or "NAME: reason") to err and
  * returns -1; on success fills s and returns 0.  NAME is also where a
  * relative gravity_file is looked for (its directory; "-" means the

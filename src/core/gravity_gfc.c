@@ -496,11 +496,16 @@ nadir_status_t nadir_gfc_line(nadir_gfc_parser_t *parser, const char *line,
     if (parser->done) {
         return fail(parser, NADIR_GFC_EDONE, NADIR_EINVAL, -1, -1);
     }
-    /* Length up to a NUL, without the line end; bounded by the limit. */
-    /* bound: NADIR_GFC_MAX_LINE + 2 (the return inside) */
-    while (n < len && line[n] != '\0') {
+    /* Length without the line end, bounded by the limit; a NUL byte is an
+     * error: text files have none, and a NUL that silently ended a line
+     * would hide what follows it. */
+    /* bound: NADIR_GFC_MAX_LINE + 2 (the returns inside) */
+    while (n < len) {
         if (n > NADIR_GFC_MAX_LINE + 1) {
             return fail(parser, NADIR_GFC_ELONG, NADIR_EINVAL, -1, -1);
+        }
+        if (line[n] == '\0') {
+            return fail(parser, NADIR_GFC_ENUL, NADIR_EINVAL, -1, -1);
         }
         n++;
     }
@@ -580,6 +585,8 @@ const char *nadir_gfc_error_str(nadir_gfc_error_t error)
         return "input ended before end_of_head";
     case NADIR_GFC_EDONE:
         return "input after finish";
+    case NADIR_GFC_ENUL:
+        return "NUL byte in the line";
     default:
         return "unknown error";
     }
