@@ -27,7 +27,7 @@ check() { if eval "$1"; then ok; else no "$2"; fi; }
 #  - site position: 1.26e-9 rad x 6.4e6 m = 8 mm.
 #  - Moon orientation: the same IAU model (Archinal et al. 2011) in numpy;
 #    only rounding differs.
-#  - LVLH: the same definition (CONVENTIONS.md) in numpy; rounding only.
+#  - LVLH: the same definition (nadir/geo.h) in numpy; rounding only.
 #  - Sun 100 km, Moon 20 km against DE421 (nadir/ephem.h: 60 km, 7.5 km
 #    2000-2035).
 tol() {

@@ -28,13 +28,15 @@ run() { timeout -k 5 $LIMIT "$@"; }
 count() { echo "$1" >>"$tmp/classes"; }
 : >"$tmp/classes"
 
+# a sanitizer report (make asan builds) is a failure whatever the exit
+san_clean() { ! grep -Eq 'runtime error:|Sanitizer' "$1"; }
 # expect_bad CLASS NAME PATTERN CMD...: exit 2 (not a crash, not a
 # timeout), stderr matching PATTERN, empty stdout
 expect_bad() {
     cls=$1; name=$2; pat=$3; shift 3
     count "$cls"
     run "$@" >"$tmp/stdout" 2>"$tmp/err" </dev/null; rc=$?
-    if [ $rc -eq 2 ] && [ ! -s "$tmp/stdout" ] && grep -Eq -- "$pat" "$tmp/err"; then ok
+    if [ $rc -eq 2 ] && [ ! -s "$tmp/stdout" ] && grep -Eq -- "$pat" "$tmp/err" && san_clean "$tmp/err"; then ok
     else no "[$cls] $name: exit $rc, stdout $(wc -c <"$tmp/stdout") bytes, stderr '$(head -c 300 "$tmp/err")', want /$pat/"; fi
 }
 # scn_bad CLASS NAME PATTERN FILE: the scenario FILE refused, on the
@@ -112,7 +114,7 @@ for k in duration_s step_s output_s r_icrf_m v_icrf_m_s mass_kg inertia_kg_m2 w_
         absurd=$((absurd + 1)); count absurd
         run "$nadir" propagate "$tmp/v.scn" >"$tmp/stdout" 2>"$tmp/err"; rc=$?
         if [ $rc -ne 0 ]; then absurd_refused=$((absurd_refused + 1)); fi
-        if [ $rc -ge 124 ]; then no "[absurd] $k=$val: crash or hang (exit $rc)"
+        if [ $rc -ge 124 ] || ! san_clean "$tmp/err"; then no "[absurd] $k=$val: crash, hang or sanitizer report (exit $rc): $(head -c 300 "$tmp/err")"
         elif [ $rc -ne 0 ] && [ ! -s "$tmp/err" ]; then no "[absurd] $k=$val: exit $rc without a message"
         elif [ $rc -eq 0 ] && grep -Eqi 'nan|inf' "$tmp/stdout"; then no "[absurd] $k=$val: exit 0 with non-finite output"
         elif [ $rc -eq 1 ] && grep -q 'no output written' "$tmp/err"; then no "[absurd] $k=$val: says 'no output written'"
@@ -341,8 +343,12 @@ obad() {
     else no "[output] $name: the target changed ('$before' -> '$after') or a temporary file is left"; fi
 }
 mkdir "$tmp/o"
-mknod "$tmp/o/null" c 1 3
-obad "a character device (mknod c 1 3)" "-o '.*/null' is a character device: only a regular file is replaced" "$tmp/o/null"
+# a device node of our own (never the real /dev/null)
+if mknod "$tmp/o/null" c 1 3 2>/dev/null; then
+    obad "a character device (mknod c 1 3)" "-o '.*/null' is a character device: only a regular file is replaced" "$tmp/o/null"
+else
+    echo "not root: no device node made, -o on a device not tried"
+fi
 mkfifo "$tmp/o/fifo"
 obad "a fifo" "is a fifo: only a regular file" "$tmp/o/fifo"
 mkdir "$tmp/o/dir"

@@ -321,11 +321,17 @@ int cmd_propagate(int argc, char **argv)
     if (rc != 0) {
         return 2;
     }
-    if (nadir_prop_init(&p, &sc.sc, &sc.cfg) != NADIR_OK
-        || nadir_state_init(&s, &p, sc.t0, sc.r_icrf_m, sc.v_icrf_m_s, sc.q_icrf_body,
-                            sc.w_body_rad_s, sc.wheel_speed_rad_s) != NADIR_OK) {
-        fprintf(stderr, "%s: the initial state was rejected\n", scn_path);
-        return 2;
+    {
+        nadir_status_t st = nadir_prop_init(&p, &sc.sc, &sc.cfg);
+        if (st == NADIR_OK) {
+            st = nadir_state_init(&s, &p, sc.t0, sc.r_icrf_m, sc.v_icrf_m_s, sc.q_icrf_body,
+                                  sc.w_body_rad_s, sc.wheel_speed_rad_s);
+        }
+        if (st != NADIR_OK) {    /* scn_parse's trial step has passed: not expected */
+            fprintf(stderr, "%s: the initial state was rejected (%s)\n", scn_path,
+                    nadir_status_str(st));
+            return 2;
+        }
     }
     if (out_path != NULL) {
         catch_signals();

@@ -651,13 +651,21 @@ static int load_gfc(const pctx_t *c, scn_t *s)
     ps = malloc(sizeof *ps);
     model = malloc(sizeof *model);
     rd = malloc(sizeof *rd);
-    if (ps == NULL || model == NULL || rd == NULL
-        || nadir_gfc_begin(ps, s->cfg.degree) != NADIR_OK) {
+    if (ps == NULL || model == NULL || rd == NULL) {
         free(ps);
         free(model);
         free(rd);
         close(fd);
         return fail(c, lg, K_GFILE, "out of memory");
+    }
+    if (nadir_gfc_begin(ps, s->cfg.degree) != NADIR_OK) {   /* checked: 2..36 */
+        rc = fail(c, c->line[K_GRAVITY], K_GRAVITY, "degree %d refused by the .gfc parser",
+                  s->cfg.degree);
+        close(fd);
+        free(rd);
+        free(ps);
+        free(model);
+        return rc;
     }
     if (in_init(rd, fd, NULL, &lim) != 0) {
         rc = fail(c, lg, K_GFILE, "'%s': %s", path, rd->why);
@@ -1013,9 +1021,9 @@ static int trial_step(const pctx_t *c, const scn_t *s)
     if (rc != NADIR_OK) {
         out = fail(c, 0, -1, "the spacecraft or force model was rejected (%s)",
                    nadir_status_str(rc));
-    } else if (nadir_state_init(st, p, s->t0, s->r_icrf_m, s->v_icrf_m_s, s->q_icrf_body,
-                                s->w_body_rad_s, s->wheel_speed_rad_s) != NADIR_OK) {
-        out = fail(c, 0, -1, "the initial state was rejected");
+    } else if ((rc = nadir_state_init(st, p, s->t0, s->r_icrf_m, s->v_icrf_m_s, s->q_icrf_body,
+                                      s->w_body_rad_s, s->wheel_speed_rad_s)) != NADIR_OK) {
+        out = fail(c, 0, -1, "the initial state was rejected (%s)", nadir_status_str(rc));
     } else if (scn_env(s, st, &work, &env) != 0
                || (rc = nadir_prop_step(p, st, env, &s->cmd, s->step_s)) < 0) {
         out = fail(c, 0, -1, "the first step fails (%s): the models cannot be "
