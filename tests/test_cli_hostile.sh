@@ -249,8 +249,9 @@ gbad "missing" "cannot open '.*nothere.gfc': No such file or directory" "$tmp/no
 truncate -s 1G "$tmp/huge.gfc"
 gbad "1 GiB" "'.*/huge.gfc': 1073741824 bytes, more than the limit of 536870912 bytes" "$tmp/huge.gfc"
 t0=$(date +%s)
-gbad "fifo with no writer" "'.*/fifo': timeout: no data for 5 s" "$tmp/fifo"
-echo "gravity_file fifo with no writer: 3 runs in $(($(date +%s) - t0)) s"
+gscn "$tmp/fifo" >"$tmp/g.scn"
+expect_bad gfc "fifo with no writer" ":16: key 'gravity_file': '.*/fifo': timeout: no data for 5 s" "$nadir" propagate "$tmp/g.scn"
+echo "gravity_file fifo with no writer: refused after $(($(date +%s) - t0)) s"
 nl=$(wc -l <$g)
 { printf '\000'; cat $g; } >"$tmp/n.gfc"
 gbad "NUL first" ".*/n.gfc:1: NUL byte \(column 1\)" "$tmp/n.gfc"
