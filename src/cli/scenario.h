@@ -41,9 +41,11 @@ typedef struct {
 } scn_t;
 
 /**
- * Parse between nmin and n finite numbers separated by white space from v
- * (strtod must consume each one whole).  Returns 0 and the count through
- * got (may be NULL), or -1 with a static reason in *why.
+ * Parse between nmin and n numbers separated by white space from v
+ * (strtod must consume each one whole; each finite and normal or zero, see
+ * cli_number in input.h).  Returns 0 and the count through got (may be
+ * NULL), or -1 with a static reason in *why ("not a finite number", "too
+ * large for a double", "too small: ...", "not a number", "no value", ...).
  */
 int scn_numbers(const char *v, double *out, size_t nmin, size_t n,
                 size_t *got, const char **why);
