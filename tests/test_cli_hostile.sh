@@ -206,6 +206,14 @@ for src in /dev/zero /dev/urandom; do
     run "$nadir" propagate - <$src >"$tmp/stdout" 2>"$tmp/err"; rc=$?
     if [ $rc -eq 2 ] && grep -q "^-: a character device" "$tmp/err"; then ok; else no "[sources] stdin $src: exit $rc, '$(cat "$tmp/err")'"; fi
 done
+# a terminal as stdin (a pseudo-terminal from script(1)): refused, not
+# waited on
+if command -v script >/dev/null 2>&1; then
+    count sources
+    run script -qec "$nadir propagate -" /dev/null </dev/null >"$tmp/stdout" 2>&1; rc=$?
+    if [ $rc -eq 2 ] && grep -q "^-: a character device (a terminal), not a regular file or a pipe" "$tmp/stdout"; then ok
+    else no "[sources] stdin a terminal: exit $rc, '$(head -c 300 "$tmp/stdout")'"; fi
+fi
 count sources
 head -c 3000000 /dev/zero | run "$nadir" propagate - >"$tmp/stdout" 2>"$tmp/err"; rc=$?
 if [ $rc -eq 2 ] && grep -q "^-:1: NUL byte" "$tmp/err"; then ok; else no "[sources] NULs through a pipe: exit $rc, '$(cat "$tmp/err")'"; fi
