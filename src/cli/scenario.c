@@ -53,8 +53,8 @@ static const int key_required[K_COUNT] = {
 /** Longest path of a gravity_file after joining it to the scenario's
  *  directory, bytes. */
 #define SCN_MAX_PATH (2 * SCN_MAX_LINE + 2)
-/** Limits of a gravity_file: the whole EGM2008 file to degree 2190 (about
- *  2.4 million lines, 230 MB) fits. */
+/** Limits of a gravity_file: room for a complete EGM2008 file to degree
+ *  2190 (about 2.4 million coefficient lines of about 100 bytes). */
 #define SCN_GFC_MAX_BYTES (512ULL * 1024 * 1024)
 #define SCN_GFC_MAX_LINES 8000000UL
 /** Most steps and most steps between two output rows. */
