@@ -123,6 +123,68 @@ static void test_cfg(void)
     }
 }
 
+/* The SIL scenario's reader is bounded like the scenario's: NUL bytes, long
+ * lines, devices, directories and endless inputs are refused with a reason,
+ * and a refused load reports -1 (nothing half-loaded is used). */
+static int load_bytes(const char *prefix, size_t n_prefix, const char *suffix, size_t n_suffix)
+{
+    char path[64], line[4200];
+    FILE *in = fopen(SCN, "r"), *out, *null;
+    int fd, rc;
+    snprintf(path, sizeof path, "/tmp/nadir-test-sil-XXXXXX");
+    fd = mkstemp(path);
+    if (in == NULL || fd < 0 || (out = fdopen(fd, "w")) == NULL) {
+        if (in != NULL) {
+            fclose(in);
+        }
+        return -2;
+    }
+    fwrite(prefix, 1, n_prefix, out);
+    while (fgets(line, sizeof line, in) != NULL) {
+        fputs(line, out);
+    }
+    fwrite(suffix, 1, n_suffix, out);
+    fclose(in);
+    fclose(out);
+    null = fopen("/dev/null", "w");
+    rc = sil_cfg_load(path, &g_cfg, null != NULL ? null : stderr);
+    remove(path);
+    if (null != NULL) {
+        fclose(null);
+    }
+    return rc;
+}
+
+static void test_cfg_hostile(void)
+{
+    static char big[5000];
+    static const char *const sources[] = {"/dev/zero", "/dev/urandom", "/", "/dev/null"};
+    size_t i;
+    FILE *null = fopen("/dev/null", "w");
+    int n = 0;
+    for (i = 0; i < sizeof sources / sizeof sources[0]; i++, n++) {
+        CHECK_EQ_INT(sil_cfg_load(sources[i], &g_cfg, null != NULL ? null : stderr), -1);
+    }
+    if (null != NULL) {
+        fclose(null);
+    }
+    /* a NUL at the start of a line that would change the mass, in a sil_
+     * line, at the very end, and a long NUL prefix before a valid line */
+    CHECK_EQ_INT(load_bytes("\0mass_kg = -5\n", 14, "", 0), -1);
+    CHECK_EQ_INT(load_bytes("", 0, "sil_ap = 4\0\n", 12), -1);
+    CHECK_EQ_INT(load_bytes("", 0, "\0", 1), -1);
+    memset(big, 0, sizeof big);
+    CHECK_EQ_INT(load_bytes(big, sizeof big, "", 0), -1);
+    n += 4;
+    /* a line one byte over the limit, and one at the limit */
+    memset(big, '#', sizeof big);
+    CHECK_EQ_INT(load_bytes(big, SCN_MAX_LINE + 1, "", 0), -1);
+    big[SCN_MAX_LINE] = '\n';
+    CHECK_EQ_INT(load_bytes(big, SCN_MAX_LINE + 1, "", 0), 0);
+    n += 2;
+    printf("sil scenario reader: %d hostile inputs tried\n", n);
+}
+
 static void test_env(void)
 {
     nadir_prop_t p;
@@ -385,6 +447,7 @@ static void test_realtime(void)
 int main(void)
 {
     test_cfg();
+    test_cfg_hostile();
     test_env();
     test_law();
     test_loop();

@@ -3,6 +3,7 @@
  */
 #include "silcfg.h"
 
+#include "input.h"
 #include "scenario.h"
 
 #include <ctype.h>
@@ -10,6 +11,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "nadir/geo.h"
 
@@ -168,34 +170,37 @@ static int sil_line(sil_cfg_t *c, const char *path, long ln, char *key,
 
 int sil_cfg_load(const char *path, sil_cfg_t *c, FILE *err)
 {
-    static char text[SIL_MAX_FILE + 1];
-    char line[SCN_MAX_LINE + 2];
+    /* the same limits as the scenario reader: the text goes on to scn_parse */
+    static const in_limits_t lim = {SCN_MAX_LINE, SCN_MAX_LINES, SIL_MAX_FILE};
+    static char text[SIL_MAX_FILE + 2];   /* every line and a last newline */
+    static in_t rd;
+    char why[IN_WHY_LEN];
     long seen[SK_COUNT];
-    size_t len = 0;
+    size_t len = 0, l = 0;
     long ln = 0;
-    FILE *in, *mem;
-    int rc;
+    FILE *mem;
+    int rc, fd, got;
 
     memset(c, 0, sizeof *c);
     memset(seen, 0, sizeof seen);
     defaults(c);
-    in = fopen(path, "r");
-    if (in == NULL) {
-        fprintf(err, "%s: %s\n", path, strerror(errno));
+    fd = in_open(path, why, sizeof why);
+    if (fd < 0) {
+        fprintf(err, "%s: %s\n", path, why);
         return -1;
     }
-    /* Copy the file, blanking the sil_ lines (after parsing them). */
-    while (fgets(line, sizeof line, in) != NULL) {
-        char work[SCN_MAX_LINE + 2];
+    if (in_init(&rd, fd, NULL, &lim) != 0) {
+        fprintf(err, "%s: %s\n", path, rd.why);
+        (void)close(fd);
+        return -1;
+    }
+    /* Copy the file, blanking the sil_ lines (after parsing them); bound:
+     * SCN_MAX_LINES lines and SIL_MAX_FILE bytes (in_line stops there). */
+    while ((got = in_line(&rd, &l)) == 1) {
+        char work[SCN_MAX_LINE + 1];
         char *p, *eq, *hash;
-        size_t l = strlen(line);
-        ln++;
-        if (l > SCN_MAX_LINE) {
-            fprintf(err, "%s:%ld: line longer than %d bytes\n", path, ln, SCN_MAX_LINE);
-            fclose(in);
-            return -1;
-        }
-        memcpy(work, line, l + 1);
+        ln = (long)rd.line;
+        memcpy(work, rd.buf, l + 1);
         hash = strchr(work, '#');
         if (hash != NULL) {
             *hash = '\0';
@@ -205,32 +210,30 @@ int sil_cfg_load(const char *path, sil_cfg_t *c, FILE *err)
             eq = strchr(p, '=');
             if (eq == NULL) {
                 fprintf(err, "%s:%ld: expected 'key = value'\n", path, ln);
-                fclose(in);
+                (void)close(fd);
                 return -1;
             }
             *eq = '\0';
             if (sil_line(c, path, ln, scn_trim(p), scn_trim(eq + 1), seen, err) != 0) {
-                fclose(in);
+                (void)close(fd);
                 return -1;
             }
-            line[0] = '\n';
-            line[1] = '\0';
-            l = 1;
+            l = 0;
         }
-        if (len + l > SIL_MAX_FILE) {
-            fprintf(err, "%s: longer than %d bytes\n", path, SIL_MAX_FILE);
-            fclose(in);
-            return -1;
-        }
-        memcpy(text + len, line, l);
+        /* in_line holds the whole input within SIL_MAX_FILE: this fits */
+        memcpy(text + len, rd.buf, l);
         len += l;
+        text[len++] = '\n';
     }
-    if (ferror(in)) {
-        fprintf(err, "%s: read error\n", path);
-        fclose(in);
+    (void)close(fd);
+    if (got < 0) {
+        if (rd.err_line != 0) {
+            fprintf(err, "%s:%lu: %s\n", path, rd.err_line, rd.why);
+        } else {
+            fprintf(err, "%s: %s\n", path, rd.why);
+        }
         return -1;
     }
-    fclose(in);
     text[len] = '\0';
     if (len == 0) {
         fprintf(err, "%s: empty\n", path);
