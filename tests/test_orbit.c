@@ -483,16 +483,20 @@ static void test_restart_and_errors(void)
     CHECK(nadir_prop_step(&p, &s, NULL, NULL, 20000.0) >= 0);
     CHECK((s.flags & NADIR_FLAG_ORBIT_START) != 0);
     CHECK(s.orbit.h_s > 10.0);
-    /* a finite but absurd velocity (found by the scenario fuzzer): a range
-     * error, for the step and for the start, and nothing written */
+    /* a finite but absurd velocity (found by the scenario fuzzer): outside
+     * the envelope (NADIR_MAX_SPEED_M_S), a range error for the state's
+     * set-up, the step and the start, and nothing written */
     {
         double vbad[3] = {0.0, 9e112, 0.0};
-        CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), r, vbad, q, w, NULL), NADIR_OK);
+        s0 = s;
+        CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), r, vbad, q, w, NULL), NADIR_ERANGE);
+        CHECK(memcmp(&s, &s0, sizeof s) == 0);
+        memcpy(s.pos[NADIR_FRAME_ICRF].v_m_s, vbad, sizeof vbad);
         s0 = s;
         CHECK_EQ_INT(nadir_prop_step(&p, &s, NULL, NULL, 10.0), NADIR_ERANGE);
-        CHECK(memcmp(&s, &s0, offsetof(nadir_state_t, orbit)) == 0);
+        CHECK(memcmp(&s, &s0, sizeof s) == 0);
         CHECK_EQ_INT(nadir_prop_start(&p, &s, 0.1), NADIR_ERANGE);
-        CHECK(memcmp(&s, &s0, offsetof(nadir_state_t, orbit)) == 0);
+        CHECK(memcmp(&s, &s0, sizeof s) == 0);
     }
     /* an orbit below the density tables fails and changes nothing */
     cfg.drag = 1;

@@ -13,6 +13,7 @@
 #include <stddef.h>
 
 #include "nadir/config.h"
+#include "nadir/envelope.h"
 #include "nadir/status.h"
 
 #ifdef __cplusplus

@@ -5,6 +5,7 @@
 #define NADIR_NADIR_H
 
 #include "nadir/config.h"
+#include "nadir/envelope.h"
 #include "nadir/status.h"
 #include "nadir/vecmath.h"
 #include "nadir/time.h"

@@ -20,7 +20,11 @@ typedef enum {
     NADIR_LIMITED = 1,     /**< done, but a limit was reached: see the flags */
     NADIR_EINVAL = -1,     /**< invalid argument: NULL, NaN/Inf, malformed */
     NADIR_ERANGE = -2,     /**< argument outside the model's valid range */
-    NADIR_ELIMIT = -3      /**< the request exceeds a compile-time capacity */
+    NADIR_ELIMIT = -3,     /**< the request exceeds a compile-time capacity */
+    NADIR_ERESULT = -4     /**< the result would leave the input envelope
+                                (nadir/envelope.h: non-finite, a rate, speed
+                                or distance beyond its limit); nothing was
+                                written */
 } nadir_status_t;
 
 /*

@@ -43,6 +43,23 @@ typedef struct {
 /** Last UTC MJD accepted (2195-05-20; keeps every epoch inside int64 ns). */
 #define NADIR_TIME_MJD_MAX 123000
 /**
+ * Supported epochs, TT ns since J2000.0: from 1972-01-01 00:00:00 UTC
+ * (the start of the leap-second table) to the end of the UTC day
+ * NADIR_TIME_MJD_MAX (2195-05-20), inclusive.  Why: the leap-second table
+ * starts in 1972, and the upper end keeps every sum the library forms
+ * (an epoch plus a step of up to 1e9 s, plus the TT-TAI and J2000 offsets)
+ * inside int64 with a margin of more than 70 years.  nadir_state_init and
+ * every conversion refuse epochs outside (NADIR_ERANGE).
+ *   MIN = (41317 - 51544) d + 10 s (TAI-UTC) - 12 h + 32.184 s
+ *   MAX = (123001 - 51544) d + 37 s - 12 h + 32.184 s - 1 ns
+ */
+#define NADIR_TIME_TT_NS_MIN (INT64_C(-10227) * INT64_C(86400000000000) \
+                              + INT64_C(10000000000) - INT64_C(43200000000000) \
+                              + INT64_C(32184000000))
+#define NADIR_TIME_TT_NS_MAX (INT64_C(71457) * INT64_C(86400000000000) \
+                              + INT64_C(37000000000) - INT64_C(43200000000000) \
+                              + INT64_C(32184000000) - 1)
+/**
  * The leap-second table holds up to this UTC MJD, exclusive: 2026-07-01.
  * Source: IERS Bulletin C 70 (July 2025): no leap second at the end of
  * December 2025; TAI-UTC = 37 s since 2017-01-01.
@@ -98,8 +115,8 @@ nadir_status_t nadir_time_from_mjd_utc(double mjd_utc, nadir_time_t *t,
  * UTC calendar day and seconds of day of an epoch.
  *
  * Returned: mjd_day, sec_of_day (in [0, 86401) on a leap-second day)
- * Returns: NADIR_OK; NADIR_EINVAL (NULL); NADIR_ERANGE (epoch before
- *          1972-01-01 UTC or after NADIR_TIME_MJD_MAX).
+ * Returns: NADIR_OK; NADIR_EINVAL (NULL); NADIR_ERANGE (epoch outside
+ *          NADIR_TIME_TT_NS_MIN .. NADIR_TIME_TT_NS_MAX).
  */
 nadir_status_t nadir_time_to_utc(nadir_time_t t, int32_t *mjd_day,
                                  double *sec_of_day, uint32_t *flags);
@@ -116,12 +133,14 @@ nadir_status_t nadir_time_to_mjd_utc(nadir_time_t t, double *mjd_utc,
  *                   a caller integrating dynamics uses exactly the clock's
  *                   step; may be NULL
  * Returns: NADIR_OK; NADIR_EINVAL (NULL out, non-finite dt_s);
- *          NADIR_ERANGE (|dt_s| > 1e9 s or the result leaves the range).
+ *          NADIR_ERANGE (|dt_s| > 1e9 s, t or the result outside
+ *          NADIR_TIME_TT_NS_MIN .. NADIR_TIME_TT_NS_MAX).
  */
 nadir_status_t nadir_time_add(nadir_time_t t, double dt_s, nadir_time_t *out,
                               double *used_s);
 
-/** a - b in seconds (exact to 1 ns, then rounded to double). */
+/** a - b in seconds (exact to 1 ns, then rounded to double; for any two
+ *  int64 epochs, also those whose difference does not fit in int64). */
 double nadir_time_diff_s(nadir_time_t a, nadir_time_t b);
 
 /** TT seconds since J2000.0. */

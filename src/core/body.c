@@ -68,6 +68,16 @@ static nadir_status_t check_inertia(double m[3][3])
     }
     for (i = 0; i < 3; i++) {
         for (j = 0; j < 3; j++) {
+            if (fabs(m[i][j]) > NADIR_MAX_INERTIA_KG_M2) {
+                return NADIR_ERANGE;
+            }
+        }
+        if (m[i][i] > 0.0 && m[i][i] < NADIR_MIN_INERTIA_KG_M2) {
+            return NADIR_ERANGE;
+        }
+    }
+    for (i = 0; i < 3; i++) {
+        for (j = 0; j < 3; j++) {
             if (fabs(m[i][j]) > big) {
                 big = fabs(m[i][j]);
             }
@@ -98,6 +108,13 @@ static nadir_status_t check_wheel(const nadir_wheel_t *w)
         || !(isfinite(w->viscous_N_m_s) && w->viscous_N_m_s >= 0.0)) {
         return NADIR_EINVAL;
     }
+    if (w->inertia_kg_m2 > NADIR_MAX_WHEEL_INERTIA_KG_M2
+        || w->max_torque_N_m > NADIR_MAX_WHEEL_TORQUE_N_M
+        || w->max_speed_rad_s > NADIR_MAX_WHEEL_SPEED_RAD_S
+        || w->coulomb_N_m > NADIR_MAX_COULOMB_N_M
+        || w->viscous_N_m_s > NADIR_MAX_VISCOUS_N_M_S) {
+        return NADIR_ERANGE;
+    }
     return NADIR_OK;
 }
 
@@ -113,6 +130,11 @@ static nadir_status_t check_surface(const nadir_surface_t *s)
         || !(isfinite(s->rho_diff) && s->rho_diff >= 0.0 && s->rho_diff <= 1.0)
         || s->rho_spec + s->rho_diff > 1.0) {
         return NADIR_EINVAL;
+    }
+    if (s->area_m2 > NADIR_MAX_AREA_M2 || s->cd > NADIR_MAX_CD
+        || fabs(s->cp_body_m[0]) > NADIR_MAX_ARM_M || fabs(s->cp_body_m[1]) > NADIR_MAX_ARM_M
+        || fabs(s->cp_body_m[2]) > NADIR_MAX_ARM_M) {
+        return NADIR_ERANGE;
     }
     return NADIR_OK;
 }
@@ -131,6 +153,9 @@ nadir_status_t nadir_sc_check(const nadir_sc_t *sc)
     }
     if (!(isfinite(sc->mass_kg) && sc->mass_kg > 0.0)) {
         return NADIR_EINVAL;
+    }
+    if (sc->mass_kg < NADIR_MIN_MASS_KG || sc->mass_kg > NADIR_MAX_MASS_KG) {
+        return NADIR_ERANGE;
     }
     for (i = 0; i < 3; i++) {
         for (j = 0; j < 3; j++) {
@@ -183,12 +208,22 @@ nadir_status_t nadir_torque_gravity_gradient(double gm_m3_s2,
                                              double inertia[3][3],
                                              double torque_body_N_m[3])
 {
+    size_t n;
     if (r_body_m == NULL || inertia == NULL || torque_body_N_m == NULL
         || !isfinite(gm_m3_s2) || !(gm_m3_s2 > 0.0)
         || !nadir_body_finite(r_body_m, 3)
         || !nadir_body_finite(&inertia[0][0], 9)
         || !(nadir_vec3_norm(r_body_m) > 0.0)) {
         return NADIR_EINVAL;
+    }
+    if (gm_m3_s2 > NADIR_MAX_GM_M3_S2 || nadir_vec3_norm(r_body_m) < NADIR_MIN_RADIUS_M
+        || nadir_vec3_norm(r_body_m) > NADIR_MAX_RADIUS_M) {
+        return NADIR_ERANGE;
+    }
+    for (n = 0; n < 9; n++) {
+        if (fabs((&inertia[0][0])[n]) > NADIR_MAX_INERTIA_KG_M2) {
+            return NADIR_ERANGE;
+        }
     }
     nadir_body_gg_unchecked(gm_m3_s2, r_body_m, inertia, torque_body_N_m);
     return NADIR_OK;
@@ -237,6 +272,10 @@ nadir_status_t nadir_torque_aero(const nadir_sc_t *sc, double density_kg_m3,
         || !sc_counts_ok(sc) || !isfinite(density_kg_m3)
         || density_kg_m3 < 0.0 || !nadir_body_finite(v_rel_body_m_s, 3)) {
         return NADIR_EINVAL;
+    }
+    if (density_kg_m3 > NADIR_MAX_DENSITY_KG_M3
+        || !(nadir_vec3_norm(v_rel_body_m_s) <= NADIR_MAX_SPEED_M_S)) {
+        return NADIR_ERANGE;
     }
     nadir_body_aero_unchecked(sc, density_kg_m3, v_rel_body_m_s, f,
                               torque_body_N_m);
@@ -287,6 +326,9 @@ nadir_status_t nadir_torque_srp(const nadir_sc_t *sc, double pressure_N_m2,
         || !is_unit(sun_body)) {
         return NADIR_EINVAL;
     }
+    if (pressure_N_m2 > NADIR_MAX_SOLAR_FLUX_W_M2 / 299792458.0) {
+        return NADIR_ERANGE;
+    }
     nadir_body_srp_unchecked(sc, pressure_N_m2, sun_body, f, torque_body_N_m);
     if (force_body_N != NULL) {
         force_body_N[0] = f[0];
@@ -296,13 +338,25 @@ nadir_status_t nadir_torque_srp(const nadir_sc_t *sc, double pressure_N_m2,
     return NADIR_OK;
 }
 
-static int wheel_inputs_ok(const nadir_sc_t *sc, const double w[3],
-                           const double speed[])
+static nadir_status_t wheel_inputs_ok(const nadir_sc_t *sc, const double w[3],
+                                      const double speed[])
 {
-    return sc != NULL && w != NULL && sc_counts_ok(sc)
-           && (sc->n_wheels == 0 || speed != NULL)
-           && nadir_body_finite(w, 3)
-           && (sc->n_wheels == 0 || nadir_body_finite(speed, sc->n_wheels));
+    size_t n;
+    if (!(sc != NULL && w != NULL && sc_counts_ok(sc)
+          && (sc->n_wheels == 0 || speed != NULL)
+          && nadir_body_finite(w, 3)
+          && (sc->n_wheels == 0 || nadir_body_finite(speed, sc->n_wheels)))) {
+        return NADIR_EINVAL;
+    }
+    if (!(nadir_vec3_norm(w) <= NADIR_MAX_RATE_RAD_S)) {
+        return NADIR_ERANGE;
+    }
+    for (n = 0; n < sc->n_wheels; n++) {          /* bound: NADIR_MAX_WHEELS */
+        if (fabs(speed[n]) > NADIR_MAX_WHEEL_SPEED_RAD_S) {
+            return NADIR_ERANGE;
+        }
+    }
+    return NADIR_OK;
 }
 
 nadir_status_t nadir_sc_momentum(const nadir_sc_t *sc,
@@ -312,9 +366,12 @@ nadir_status_t nadir_sc_momentum(const nadir_sc_t *sc,
 {
     double h[3], iw[3];
     size_t n;
-    if (h_body_N_m_s == NULL
-        || !wheel_inputs_ok(sc, w_body_rad_s, wheel_speed_rad_s)) {
+    nadir_status_t st = wheel_inputs_ok(sc, w_body_rad_s, wheel_speed_rad_s);
+    if (h_body_N_m_s == NULL) {
         return NADIR_EINVAL;
+    }
+    if (st != NADIR_OK) {
+        return st;
     }
     {
         double in[3][3];
@@ -347,9 +404,12 @@ nadir_status_t nadir_sc_energy(const nadir_sc_t *sc,
     double ip[3][3], iw[3], e;
     size_t n;
     int i, j;
-    if (energy_J == NULL
-        || !wheel_inputs_ok(sc, w_body_rad_s, wheel_speed_rad_s)) {
+    nadir_status_t st = wheel_inputs_ok(sc, w_body_rad_s, wheel_speed_rad_s);
+    if (energy_J == NULL) {
         return NADIR_EINVAL;
+    }
+    if (st != NADIR_OK) {
+        return st;
     }
     for (i = 0; i < 3; i++) {
         for (j = 0; j < 3; j++) {

@@ -24,6 +24,7 @@
 #include "body_impl.h"
 #include "gj_coeffs.h"
 #include "nadir/earth.h"
+#include "nadir/envelope.h"
 #include "nadir/ephem.h"
 #include "nadir/vecmath.h"
 #include "gravity_impl.h"
@@ -88,9 +89,15 @@ nadir_status_t nadir_orbit_check_cfg(const nadir_prop_cfg_t *cfg)
     if (!isfinite(cfg->re_m) || !(cfg->re_m > 0.0)) {
         return NADIR_EINVAL;
     }
+    if (cfg->re_m > NADIR_MAX_RADIUS_M) {
+        return NADIR_ERANGE;
+    }
     for (i = 0; i < NADIR_GRAVITY_ZONAL_MAX - 1; i++) {
         if (!isfinite(cfg->zonal_j[i])) {
             return NADIR_EINVAL;
+        }
+        if (fabs(cfg->zonal_j[i]) > NADIR_MAX_ZONAL_J) {
+            return NADIR_ERANGE;
         }
     }
     switch (cfg->gravity) {
@@ -122,6 +129,9 @@ nadir_status_t nadir_orbit_check_cfg(const nadir_prop_cfg_t *cfg)
         || !(isfinite(cfg->cd) && cfg->cd >= 0.0)
         || !(isfinite(cfg->cr) && cfg->cr >= 0.0)) {
         return NADIR_EINVAL;
+    }
+    if (cfg->area_m2 > NADIR_MAX_AREA_M2 || cfg->cd > NADIR_MAX_CD || cfg->cr > NADIR_MAX_CR) {
+        return NADIR_ERANGE;
     }
     if (nadir_atmos_hp_flux(&ind, &f) != NADIR_OK) {
         return NADIR_ERANGE;

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "body_impl.h"
+#include "nadir/envelope.h"
 #include "nadir/vecmath.h"
 #include "vec_inline.h"
 #include "nadir/ephem.h"
@@ -102,6 +103,56 @@ static int invert_sym3(double m[3][3], double inv[3][3])
     return 1;
 }
 
+/* ---- the input envelope (nadir/envelope.h) ---------------------------- */
+
+/* |v_i| <= lim for i < n (false for NaN). */
+static int all_within(const double *v, size_t n, double lim)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {                     /* bound: n <= NY */
+        if (!(fabs(v[i]) <= lim)) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* |v|^2 <= lim^2 (false for NaN and for components that overflow). */
+static int norm_within(const double v[3], double lim)
+{
+    return nadir_vec3_dot(v, v) <= lim * lim;
+}
+
+/* The error of a value that failed an envelope check: EINVAL if it is not
+ * finite, ERANGE if it is. */
+static nadir_status_t bad(const double *v, size_t n)
+{
+    return nadir_body_finite(v, n) ? NADIR_ERANGE : NADIR_EINVAL;
+}
+
+/* Gravity or the gravity gradient uses 1 / |r|. */
+static int needs_radius(const nadir_prop_t *p)
+{
+    return p->cfg.gravity != NADIR_GRAVITY_NONE || (p->cfg.torques & NADIR_TORQUE_GG) != 0;
+}
+
+/* A position and velocity inside the envelope: 0 OK, else the error
+ * (a zero position with gravity is EINVAL, as a NaN). */
+static nadir_status_t check_pv(const nadir_prop_t *p, const double r[3], const double v[3])
+{
+    double r2 = nadir_vec3_dot(r, r);
+    if (!(r2 <= NADIR_MAX_RADIUS_M * NADIR_MAX_RADIUS_M)) {
+        return bad(r, 3);
+    }
+    if (needs_radius(p) && !(r2 >= NADIR_MIN_RADIUS_M * NADIR_MIN_RADIUS_M)) {
+        return (r2 > 0.0) ? NADIR_ERANGE : NADIR_EINVAL;
+    }
+    if (!norm_within(v, NADIR_MAX_SPEED_M_S)) {
+        return bad(v, 3);
+    }
+    return NADIR_OK;
+}
+
 nadir_status_t nadir_prop_init(nadir_prop_t *p, const nadir_sc_t *sc,
                                const nadir_prop_cfg_t *cfg)
 {
@@ -115,6 +166,9 @@ nadir_status_t nadir_prop_init(nadir_prop_t *p, const nadir_sc_t *sc,
     if (!isfinite(cfg->gm_m3_s2) || !(cfg->gm_m3_s2 > 0.0)
         || (cfg->torques & ~NADIR_TORQUE_ALL) != 0) {
         return NADIR_EINVAL;
+    }
+    if (cfg->gm_m3_s2 > NADIR_MAX_GM_M3_S2) {
+        return NADIR_ERANGE;
     }
     st = nadir_orbit_check_cfg(cfg);
     if (st != NADIR_OK) {
@@ -180,6 +234,7 @@ nadir_status_t nadir_state_init(nadir_state_t *s, const nadir_prop_t *p,
 {
     double q[4], qn, r[3], v[3], wb[3], sp[NADIR_MAX_WHEELS];
     size_t n, nw;
+    nadir_status_t st;
     if (s == NULL || p == NULL || r_icrf_m == NULL || v_icrf_m_s == NULL
         || q_icrf_body == NULL || w_body_rad_s == NULL) {
         return NADIR_EINVAL;
@@ -197,6 +252,23 @@ nadir_status_t nadir_state_init(nadir_state_t *s, const nadir_prop_t *p,
     qn = nadir_quat_norm(q_icrf_body);
     if (fabs(qn - 1.0) > QN_TOL) {
         return NADIR_EINVAL;
+    }
+    /* the envelope: epoch, position, speed, rate, and each wheel within
+     * its own speed limit */
+    if (t.tt_ns < NADIR_TIME_TT_NS_MIN || t.tt_ns > NADIR_TIME_TT_NS_MAX) {
+        return NADIR_ERANGE;
+    }
+    st = check_pv(p, r_icrf_m, v_icrf_m_s);
+    if (st != NADIR_OK) {
+        return st;
+    }
+    if (!norm_within(w_body_rad_s, NADIR_MAX_RATE_RAD_S)) {
+        return NADIR_ERANGE;
+    }
+    for (n = 0; n < nw; n++) {                    /* bound: NADIR_MAX_WHEELS */
+        if (!(fabs(wheel_speed_rad_s[n]) <= p->sc.wheels[n].max_speed_rad_s)) {
+            return NADIR_ERANGE;
+        }
     }
     /* checks done: copy the inputs (they may point into *s), then build
      * the state in place (no whole state on the stack) */
@@ -489,22 +561,55 @@ NADIR_NOINLINE static void att_substep(const ctx_t *c, double tau0, double y[],
     }
 }
 
-static int finite_state(const nadir_state_t *s, size_t nw)
+/* The checks every call on a state makes first: p and s given, a step in
+ * [NADIR_MIN_STEP_S, NADIR_MAX_STEP_S], a wheel count in range, a state
+ * inside the envelope (position, speed, unit quaternion, rate, wheel
+ * speeds).  Comparisons only: a NaN fails each of them. */
+static nadir_status_t check_call(const nadir_prop_t *p, const nadir_state_t *s, double dt_s)
 {
-    const nadir_pos_t *ps = &s->pos[NADIR_FRAME_ICRF];
-    const nadir_att_t *as = &s->att[NADIR_FRAME_ICRF];
-    return nadir_body_finite(ps->r_m, 3) && nadir_body_finite(ps->v_m_s, 3)
-           && nadir_body_finite(as->q_frame_body, 4)
-           && nadir_body_finite(as->w_rad_s, 3)
-           && (nw == 0 || nadir_body_finite(s->wheel_speed_rad_s, nw));
+    const nadir_att_t *as;
+    nadir_status_t st;
+    size_t nw;
+    if (p == NULL || s == NULL || !(dt_s >= NADIR_MIN_STEP_S)
+        || p->sc.n_wheels > NADIR_MAX_WHEELS) {
+        return NADIR_EINVAL;
+    }
+    if (!(dt_s <= NADIR_MAX_STEP_S)) {
+        return isfinite(dt_s) ? NADIR_ERANGE : NADIR_EINVAL;
+    }
+    nw = p->sc.n_wheels;
+    as = &s->att[NADIR_FRAME_ICRF];
+    st = check_pv(p, s->pos[NADIR_FRAME_ICRF].r_m, s->pos[NADIR_FRAME_ICRF].v_m_s);
+    if (st != NADIR_OK) {
+        return st;
+    }
+    if (!(fabs(nadir_quat_norm(as->q_frame_body) - 1.0) <= QN_TOL)) {
+        return NADIR_EINVAL;
+    }
+    if (!norm_within(as->w_rad_s, NADIR_MAX_RATE_RAD_S)) {
+        return bad(as->w_rad_s, 3);
+    }
+    if (!all_within(s->wheel_speed_rad_s, nw, NADIR_MAX_WHEEL_SPEED_RAD_S)) {
+        return bad(s->wheel_speed_rad_s, nw);
+    }
+    return NADIR_OK;
 }
 
-/* The checks every call on a state makes first: p and s given, a finite
- * positive step, a wheel count in range, a finite state. */
-static int call_ok(const nadir_prop_t *p, const nadir_state_t *s, double dt_s)
+/* The caller's commands: control torque and wheel torque commands inside
+ * the envelope (a wheel command above the wheel's own limit but inside
+ * NADIR_MAX_WHEEL_TORQUE_N_M is clamped and flagged). */
+static nadir_status_t check_cmd(const nadir_cmd_t *cmd, size_t nw)
 {
-    return p != NULL && s != NULL && isfinite(dt_s) && dt_s > 0.0
-           && p->sc.n_wheels <= NADIR_MAX_WHEELS && finite_state(s, p->sc.n_wheels);
+    if (cmd == NULL) {
+        return NADIR_OK;
+    }
+    if (!all_within(cmd->torque_body_N_m, 3, NADIR_MAX_TORQUE_N_M)) {
+        return bad(cmd->torque_body_N_m, 3);
+    }
+    if (!all_within(cmd->wheel_torque_N_m, nw, NADIR_MAX_WHEEL_TORQUE_N_M)) {
+        return bad(cmd->wheel_torque_N_m, nw);
+    }
+    return NADIR_OK;
 }
 
 /* The epoch after a step of dt_s and the step's exact length in s (a step
@@ -525,17 +630,26 @@ static nadir_status_t check_env(const nadir_prop_t *p, const nadir_env_t *env)
     if ((tq & (NADIR_TORQUE_AERO | NADIR_TORQUE_SRP)) == 0 || env == NULL) {
         return NADIR_OK;    /* NULL: the environment comes from the models */
     }
-    if ((tq & NADIR_TORQUE_AERO) != 0
-        && (!isfinite(env->density_kg_m3) || env->density_kg_m3 < 0.0
-            || !nadir_body_finite(env->v_rel_icrf_m_s, 3))) {
-        return NADIR_EINVAL;
+    if ((tq & NADIR_TORQUE_AERO) != 0) {
+        if (!isfinite(env->density_kg_m3) || env->density_kg_m3 < 0.0
+            || !nadir_body_finite(env->v_rel_icrf_m_s, 3)) {
+            return NADIR_EINVAL;
+        }
+        if (env->density_kg_m3 > NADIR_MAX_DENSITY_KG_M3
+            || !norm_within(env->v_rel_icrf_m_s, NADIR_MAX_SPEED_M_S)) {
+            return NADIR_ERANGE;
+        }
     }
-    if ((tq & NADIR_TORQUE_SRP) != 0
-        && (!isfinite(env->solar_flux_W_m2) || env->solar_flux_W_m2 < 0.0
+    if ((tq & NADIR_TORQUE_SRP) != 0) {
+        if (!isfinite(env->solar_flux_W_m2) || env->solar_flux_W_m2 < 0.0
             || !isfinite(env->sun_fraction) || env->sun_fraction < 0.0
             || env->sun_fraction > 1.0 || !nadir_body_finite(env->sun_icrf, 3)
-            || fabs(nadir_vec3_norm(env->sun_icrf) - 1.0) > NADIR_UNIT_TOL)) {
-        return NADIR_EINVAL;
+            || !(fabs(nadir_vec3_norm(env->sun_icrf) - 1.0) <= NADIR_UNIT_TOL)) {
+            return NADIR_EINVAL;
+        }
+        if (env->solar_flux_W_m2 > NADIR_MAX_SOLAR_FLUX_W_M2) {
+            return NADIR_ERANGE;
+        }
     }
     return NADIR_OK;
 }
@@ -621,7 +735,7 @@ static int substeps_for(double w_norm, double dt, int *capped)
 
 /* Steps 1 to 3 of the seed for the attitude over one outer step, with the
  * orbit's end point already known, then the write-back of the state. */
-NADIR_NOINLINE static void attitude_step(const nadir_prop_t *p, nadir_state_t *s,
+NADIR_NOINLINE static nadir_status_t attitude_step(const nadir_prop_t *p, nadir_state_t *s,
                                          const step_env_t *ev, const nadir_cmd_t *cmd,
                                          double dt, nadir_time_t t1,
                                          const double r1[3], const double v1[3],
@@ -629,6 +743,7 @@ NADIR_NOINLINE static void attitude_step(const nadir_prop_t *p, nadir_state_t *s
 {
     ctx_t c;
     double y[NY], q0[4], wb[3], wdot[3], hsub, rm[3][3], cmd_tau[NADIR_MAX_WHEELS];
+    double om_end[NADIR_MAX_WHEELS];
     int capped = 0, nsub, k;
     size_t n, i, nw = p->sc.n_wheels;
 
@@ -714,6 +829,16 @@ NADIR_NOINLINE static void attitude_step(const nadir_prop_t *p, nadir_state_t *s
         flags |= NADIR_FLAG_SUBSTEP_CAP;
     }
 
+    /* ---- the result inside the envelope, or nothing is written ---- */
+    for (n = 0; n < nw; n++) {                    /* bound: NADIR_MAX_WHEELS */
+        om_end[n] = wheel_rel_speed(p, n, y[7 + n], wb);
+    }
+    if (!isfinite(y[0] + y[1] + y[2] + y[3]) || !isfinite(wdot[0] + wdot[1] + wdot[2])
+        || !norm_within(wb, NADIR_MAX_RATE_RAD_S)
+        || !all_within(om_end, nw, NADIR_MAX_WHEEL_SPEED_RAD_S)) {
+        return NADIR_ERESULT;
+    }
+
     /* ---- write back ---- */
     s->t = t1;
     for (i = 0; i < 3; i++) {
@@ -727,12 +852,13 @@ NADIR_NOINLINE static void attitude_step(const nadir_prop_t *p, nadir_state_t *s
     nadir_mat3_tmul_vec(rm, wdot, s->att[NADIR_FRAME_ICRF].wdot_rad_s2);
     for (n = 0; n < nw; n++) {                    /* bound: NADIR_MAX_WHEELS */
         s->wheel_h_N_m_s[n] = y[7 + n];
-        s->wheel_speed_rad_s[n] = wheel_rel_speed(p, n, y[7 + n], wb);
+        s->wheel_speed_rad_s[n] = om_end[n];
         s->wheel_torque_N_m[n] = c.tau_m[n];
     }
     s->substeps = (uint32_t)nsub;
     s->flags = flags;
     s->valid = NADIR_FRAME_BIT(NADIR_FRAME_ICRF);
+    return NADIR_OK;
 }
 
 nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
@@ -746,31 +872,22 @@ nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
     double dt, r1[3], v1[3], a1[3];
     nadir_time_t t1;
     uint32_t flags = 0;
-    size_t nw;
     nadir_status_t st;
     int32_t day;
     double sec;
 
     /* ---- checks: nothing is written before all pass ---- */
-    if (!call_ok(p, s, dt_s)) {
-        return NADIR_EINVAL;
-    }
-    nw = p->sc.n_wheels;
-    if (fabs(nadir_quat_norm(s->att[NADIR_FRAME_ICRF].q_frame_body) - 1.0) > QN_TOL) {
-        return NADIR_EINVAL;
-    }
-    if ((p->cfg.gravity != NADIR_GRAVITY_NONE
-         || (p->cfg.torques & NADIR_TORQUE_GG) != 0)
-        && !(nadir_vec3_norm(s->pos[NADIR_FRAME_ICRF].r_m) > 0.0)) {
-        return NADIR_EINVAL;
+    st = check_call(p, s, dt_s);
+    if (st != NADIR_OK) {
+        return st;
     }
     st = check_env(p, env);
     if (st != NADIR_OK) {
         return st;
     }
-    if (cmd != NULL && (!nadir_body_finite(cmd->torque_body_N_m, 3)
-                        || (nw > 0 && !nadir_body_finite(cmd->wheel_torque_N_m, nw)))) {
-        return NADIR_EINVAL;
+    st = check_cmd(cmd, p->sc.n_wheels);
+    if (st != NADIR_OK) {
+        return st;
     }
     st = step_end(s, dt_s, &t1, &dt);
     if (st != NADIR_OK) {
@@ -798,12 +915,20 @@ nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
     /* ---- the orbit over the step ---- */
     st = nadir_orbit_advance(p, &s->orbit, s->t, s->pos[NADIR_FRAME_ICRF].r_m,
                              s->pos[NADIR_FRAME_ICRF].v_m_s, dt, r1, v1, a1, &flags);
+    if (st == NADIR_OK && (check_pv(p, r1, v1) != NADIR_OK
+                           || !isfinite(a1[0] + a1[1] + a1[2]))) {
+        st = NADIR_ERESULT;     /* the orbit left the envelope */
+    }
     if (st != NADIR_OK) {
         s->orbit.valid = 0;
         return st;
     }
     /* ---- the seed's three steps for the attitude, and the write-back ---- */
-    attitude_step(p, s, &ev, cmd, dt, t1, r1, v1, a1, flags);
+    st = attitude_step(p, s, &ev, cmd, dt, t1, r1, v1, a1, flags);
+    if (st != NADIR_OK) {
+        s->orbit.valid = 0;     /* its history ran ahead of the state */
+        return st;
+    }
     return ((s->flags & NADIR_FLAGS_LIMITS) != 0) ? NADIR_LIMITED : NADIR_OK;
 }
 
@@ -812,13 +937,9 @@ nadir_status_t nadir_prop_start(const nadir_prop_t *p, nadir_state_t *s, double 
     double dt;
     nadir_time_t t1;
     uint32_t flags = 0;
-    nadir_status_t st;
-    if (!call_ok(p, s, dt_s)) {
-        return NADIR_EINVAL;
-    }
-    if (p->cfg.gravity != NADIR_GRAVITY_NONE
-        && !(nadir_vec3_norm(s->pos[NADIR_FRAME_ICRF].r_m) > 0.0)) {
-        return NADIR_EINVAL;
+    nadir_status_t st = check_call(p, s, dt_s);
+    if (st != NADIR_OK) {
+        return st;
     }
     st = step_end(s, dt_s, &t1, &dt);
     if (st != NADIR_OK) {

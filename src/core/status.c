@@ -16,6 +16,8 @@ const char *nadir_status_str(int status)
         return "ERANGE";
     case NADIR_ELIMIT:
         return "ELIMIT";
+    case NADIR_ERESULT:
+        return "ERESULT";
     default:
         return "unknown status";
     }

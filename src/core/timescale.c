@@ -50,6 +50,11 @@ static size_t leap_index(int32_t mjd_day)
     return k;
 }
 
+static int epoch_in_range(nadir_time_t t)
+{
+    return t.tt_ns >= NADIR_TIME_TT_NS_MIN && t.tt_ns <= NADIR_TIME_TT_NS_MAX;
+}
+
 static int day_in_range(int32_t mjd_day)
 {
     return mjd_day >= NADIR_TIME_MJD_MIN && mjd_day <= NADIR_TIME_MJD_MAX;
@@ -142,9 +147,12 @@ nadir_status_t nadir_time_from_mjd_utc(double mjd_utc, nadir_time_t *t,
 static nadir_status_t to_utc_ns(nadir_time_t t, int32_t *mjd_day,
                                 int64_t *ns_of_day)
 {
-    int64_t tai0 = t.tt_ns + TT_TO_TAI0_NS;
-    int64_t lin, start, day;
+    int64_t tai0, lin, start, day;
     size_t k = LEAP_COUNT;
+    if (!epoch_in_range(t)) {
+        return NADIR_ERANGE;    /* before the sums below can overflow */
+    }
+    tai0 = t.tt_ns + TT_TO_TAI0_NS;
     /* Last entry whose start, in TAI, is not after the epoch. */
     while (k > 0) {                                  /* bound: LEAP_COUNT */
         start = (int64_t)(leap_table[k - 1].mjd - MJD_J2000_DAY) * NS_PER_DAY
@@ -216,20 +224,20 @@ nadir_status_t nadir_time_to_mjd_utc(nadir_time_t t, double *mjd_utc,
 nadir_status_t nadir_time_add(nadir_time_t t, double dt_s, nadir_time_t *out,
                               double *used_s)
 {
-    int64_t dns, lim;
+    int64_t dns, sum;
     if (out == NULL || !isfinite(dt_s)) {
         return NADIR_EINVAL;
     }
-    if (fabs(dt_s) > MAX_ADD_S) {
+    if (fabs(dt_s) > MAX_ADD_S || !epoch_in_range(t)) {
         return NADIR_ERANGE;
     }
+    /* |dns| <= 1e18 and |t| < 6.3e18: the sum stays inside int64 */
     dns = (int64_t)floor(dt_s * 1e9 + 0.5);
-    /* Keep the result inside the accepted span (with a day of margin). */
-    lim = (int64_t)(NADIR_TIME_MJD_MAX - MJD_J2000_DAY + 1) * NS_PER_DAY;
-    if (t.tt_ns + dns > lim || t.tt_ns + dns < -lim) {
+    sum = t.tt_ns + dns;
+    if (sum < NADIR_TIME_TT_NS_MIN || sum > NADIR_TIME_TT_NS_MAX) {
         return NADIR_ERANGE;
     }
-    out->tt_ns = t.tt_ns + dns;
+    out->tt_ns = sum;
     if (used_s != NULL) {
         *used_s = (double)dns * 1e-9;
     }
@@ -238,7 +246,14 @@ nadir_status_t nadir_time_add(nadir_time_t t, double dt_s, nadir_time_t *out,
 
 double nadir_time_diff_s(nadir_time_t a, nadir_time_t b)
 {
-    int64_t d = a.tt_ns - b.tt_ns;
+    int64_t d;
+    if ((b.tt_ns < 0 && a.tt_ns > INT64_MAX + b.tt_ns)
+        || (b.tt_ns > 0 && a.tt_ns < INT64_MIN + b.tt_ns)) {
+        /* the difference does not fit in int64: whole seconds apart */
+        return ((double)(a.tt_ns / NS_PER_S) - (double)(b.tt_ns / NS_PER_S))
+               + (double)(a.tt_ns % NS_PER_S - b.tt_ns % NS_PER_S) * 1e-9;
+    }
+    d = a.tt_ns - b.tt_ns;
     return (double)(d / NS_PER_S) + (double)(d % NS_PER_S) * 1e-9;
 }
 
