@@ -45,7 +45,8 @@ FL_M4F := -mthumb -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard
 
 # The core's own tests (tests/test_X.c with a src/core/X.c) and the CLI's
 # shell tests: what the sanitizer and aarch64 runs of `make test` cover.
-FL_CORE_TESTS := $(foreach t,$(TEST_SRC),$(if $(wildcard src/core/$(patsubst tests/test_%.c,%,$(t)).c),$(t)))
+FL_CORE_TESTS := $(foreach t,$(TEST_SRC),$(if $(wildcard src/core/$(patsubst tests/test_%.c,%,$(t)).c),$(t))) \
+                 $(filter tests/test_hostile_api.c,$(TEST_SRC))
 FL_CORE_TNAMES := $(FL_CORE_TESTS:tests/%.c=%)
 FL_CLI_SH := $(wildcard tests/test_cli*.sh)
 # Our C code for cppcheck: the core, the CLI and, when they are there, the

@@ -37,6 +37,9 @@ extern "C" {
 #define NADIR_MIN_INERTIA_KG_M2 1e-9
 /** Largest element of the inertia, kg m^2: the ISS has ~1.5e8. */
 #define NADIR_MAX_INERTIA_KG_M2 1e10
+/** Smallest spin inertia of one wheel, kg m^2 (1 / J must stay far from
+ *  overflow; a 2 cm, 10 g rotor has ~5e-7). */
+#define NADIR_MIN_WHEEL_INERTIA_KG_M2 1e-9
 /** Largest spin inertia of one wheel or gyro rotor, kg m^2: an ISS
  *  control-moment gyro rotor has ~5. */
 #define NADIR_MAX_WHEEL_INERTIA_KG_M2 1e3

@@ -108,7 +108,8 @@ static nadir_status_t check_wheel(const nadir_wheel_t *w)
         || !(isfinite(w->viscous_N_m_s) && w->viscous_N_m_s >= 0.0)) {
         return NADIR_EINVAL;
     }
-    if (w->inertia_kg_m2 > NADIR_MAX_WHEEL_INERTIA_KG_M2
+    if (w->inertia_kg_m2 < NADIR_MIN_WHEEL_INERTIA_KG_M2
+        || w->inertia_kg_m2 > NADIR_MAX_WHEEL_INERTIA_KG_M2
         || w->max_torque_N_m > NADIR_MAX_WHEEL_TORQUE_N_M
         || w->max_speed_rad_s > NADIR_MAX_WHEEL_SPEED_RAD_S
         || w->coulomb_N_m > NADIR_MAX_COULOMB_N_M

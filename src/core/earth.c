@@ -654,6 +654,9 @@ nadir_status_t nadir_earth_pv_icrf_to_itrs(double icrf_to_itrs[3][3],
     nadir_mat3_mul_vec(icrf_to_itrs, v_icrf_m_s, v);
     nadir_vec3_cross(w_itrs_rad_s, r, wxr);
     nadir_vec3_axpy(v, -1.0, wxr, v);
+    if (!isfinite(r[0] + r[1] + r[2] + v[0] + v[1] + v[2])) {
+        return NADIR_ERANGE;    /* finite inputs so large the products overflow */
+    }
     r_itrs_m[0] = r[0];
     r_itrs_m[1] = r[1];
     r_itrs_m[2] = r[2];
@@ -682,6 +685,9 @@ nadir_status_t nadir_earth_pv_itrs_to_icrf(double icrf_to_itrs[3][3],
     nadir_vec3_axpy(v_itrs_m_s, 1.0, wxr, wxr);
     nadir_mat3_tmul_vec(icrf_to_itrs, r_itrs_m, r);
     nadir_mat3_tmul_vec(icrf_to_itrs, wxr, v);
+    if (!isfinite(r[0] + r[1] + r[2] + v[0] + v[1] + v[2])) {
+        return NADIR_ERANGE;    /* finite inputs so large the products overflow */
+    }
     r_icrf_m[0] = r[0];
     r_icrf_m[1] = r[1];
     r_icrf_m[2] = r[2];

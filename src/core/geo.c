@@ -172,6 +172,9 @@ nadir_status_t nadir_geo_lvlh_rate(const double r_icrf_m[3],
     an = -nadir_vec3_dot(a_icrf_m_s2, ax[1]);
     wy = -hn / (rn * rn);
     wz = -rn * an / hn;
+    if (!isfinite(wy + wz)) {
+        return NADIR_ERANGE;    /* finite inputs so large the rate overflows */
+    }
     for (i = 0; i < 3; i++) {
         w_icrf_rad_s[i] = wy * ax[1][i] + wz * ax[2][i];
     }

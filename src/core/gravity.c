@@ -98,6 +98,12 @@ nadir_status_t nadir_gravity_accel_zonal(double gm_m3_s2, double radius_m,
         if (!isfinite(j[n - 2])) {
             return NADIR_EINVAL;
         }
+        if (fabs(j[n - 2]) > NADIR_MAX_ZONAL_J) {
+            return NADIR_ERANGE;
+        }
+    }
+    if (gm_m3_s2 > NADIR_MAX_GM_M3_S2) {
+        return NADIR_ERANGE;
     }
     rn = nadir_vec3_norm(r_itrs_m);
     if (!(rn >= NADIR_GRAVITY_MIN_R_FRACTION * radius_m) ||

@@ -264,9 +264,14 @@ double nadir_time_tt_s(nadir_time_t t)
 
 void nadir_time_tt_jd(nadir_time_t t, double *jd1, double *jd2)
 {
-    /* tt_ns counts from JD 2451545.0 TT exactly. */
-    int64_t days = floor_div(t.tt_ns, NS_PER_DAY);
-    int64_t rem = t.tt_ns - days * NS_PER_DAY;
+    /* tt_ns counts from JD 2451545.0 TT exactly.  Quotient and remainder
+     * separately: days * NS_PER_DAY would overflow near INT64_MIN. */
+    int64_t days = t.tt_ns / NS_PER_DAY;
+    int64_t rem = t.tt_ns % NS_PER_DAY;
+    if (rem < 0) {
+        rem += NS_PER_DAY;
+        days--;
+    }
     *jd1 = JD_J2000 + (double)days;
     *jd2 = (double)rem / (double)NS_PER_DAY;
 }
