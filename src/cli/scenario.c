@@ -957,6 +957,152 @@ static int check_sc(const pctx_t *c, scn_t *s, const double *wheel_torque,
     return 0;
 }
 
+/* ---- the library's input envelope (nadir/envelope.h) ------------------
+ * Each value the library would refuse is named here with its key, its
+ * line and the allowed range, before the library sees it. */
+
+/* lo <= v <= hi, or an error naming what, v and the range. */
+static int in_range(const pctx_t *c, long ln, int key, const char *what, double v,
+                    double lo, double hi, const char *unit)
+{
+    if (v >= lo && v <= hi) {
+        return 0;
+    }
+    return fail(c, ln, key, "%s%s%g is outside [%g, %g]%s%s", what, what[0] != '\0' ? " " : "",
+                v, lo, hi, unit[0] != '\0' ? " " : "", unit);
+}
+
+/* |v| without overflow for any finite v (1e300 stays 1e300). */
+static double norm3(const double v[3])
+{
+    double m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2]))), u[3];
+    if (!(m > 0.0) || !isfinite(m)) {
+        return m;
+    }
+    nadir_vec3_scale(v, 1.0 / m, u);
+    return m * nadir_vec3_norm(u);
+}
+
+/* Every component of v[0..n) in [-lim, lim]. */
+static int comps_in_range(const pctx_t *c, long ln, int key, const double *v, size_t n,
+                          double lim, const char *unit)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {
+        if (in_range(c, ln, key, "", v[i], -lim, lim, unit) != 0) {
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* A value the envelope bounds, once the sign checks (wheel_problem,
+ * surface_problem, the inertia check) have had their say: only positive
+ * values are compared here, so that their messages stay as they are. */
+static int pos_in_range(const pctx_t *c, long ln, int key, const char *what, double v,
+                        double lo, double hi, const char *unit)
+{
+    return (v > 0.0) ? in_range(c, ln, key, what, v, lo, hi, unit) : 0;
+}
+
+static int wheel_in_envelope(const pctx_t *c, const scn_t *s, size_t n)
+{
+    const nadir_wheel_t *w = &s->sc.wheels[n];
+    long ln = c->wheel_line[n];
+    if (pos_in_range(c, ln, K_WHEEL, "J_kg_m2", w->inertia_kg_m2, NADIR_MIN_WHEEL_INERTIA_KG_M2,
+                     NADIR_MAX_WHEEL_INERTIA_KG_M2, "kg m^2") != 0
+        || pos_in_range(c, ln, K_WHEEL, "max_torque_N_m", w->max_torque_N_m, 0.0,
+                        NADIR_MAX_WHEEL_TORQUE_N_M, "N m") != 0
+        || pos_in_range(c, ln, K_WHEEL, "max_speed_rad_s", w->max_speed_rad_s, 0.0,
+                        NADIR_MAX_WHEEL_SPEED_RAD_S, "rad/s") != 0
+        || pos_in_range(c, ln, K_WHEEL, "coulomb_N_m", w->coulomb_N_m, 0.0,
+                        NADIR_MAX_COULOMB_N_M, "N m") != 0
+        || pos_in_range(c, ln, K_WHEEL, "viscous_N_m_s", w->viscous_N_m_s, 0.0,
+                        NADIR_MAX_VISCOUS_N_M_S, "N m s") != 0) {
+        return -1;
+    }
+    if (!(fabs(s->wheel_speed_rad_s[n]) <= w->max_speed_rad_s)) {
+        return fail(c, ln, K_WHEEL, "speed_rad_s %g is outside [%g, %g] rad/s (the wheel's "
+                    "max_speed_rad_s)", s->wheel_speed_rad_s[n], -w->max_speed_rad_s,
+                    w->max_speed_rad_s);
+    }
+    return 0;
+}
+
+static int surface_in_envelope(const pctx_t *c, const scn_t *s, size_t n)
+{
+    const nadir_surface_t *f = &s->sc.surfaces[n];
+    long ln = c->surface_line[n];
+    if (pos_in_range(c, ln, K_SURFACE, "area_m2", f->area_m2, 0.0, NADIR_MAX_AREA_M2, "m^2") != 0
+        || pos_in_range(c, ln, K_SURFACE, "cd", f->cd, 0.0, NADIR_MAX_CD, "") != 0) {
+        return -1;
+    }
+    return comps_in_range(c, ln, K_SURFACE, f->cp_body_m, 3, NADIR_MAX_ARM_M,
+                          "m (centre of pressure)");
+}
+
+/* The scalars and vectors of the file against the envelope. */
+static int check_envelope(const pctx_t *c, const scn_t *s, const double *wheel_torque,
+                          size_t n_wheel_torque)
+{
+    double rn = norm3(s->r_icrf_m);
+    int grav = s->cfg.gravity != NADIR_GRAVITY_NONE || (s->cfg.torques & NADIR_TORQUE_GG) != 0;
+    size_t n;
+    int i;
+    if (in_range(c, c->line[K_STEP], K_STEP, "", s->step_s, NADIR_MIN_STEP_S,
+                 NADIR_MAX_STEP_S, "s") != 0
+        || in_range(c, c->line[K_R], K_R, "|r| =", rn, (grav && rn > 0.0) ? NADIR_MIN_RADIUS_M
+                                                                          : 0.0,
+                    NADIR_MAX_RADIUS_M, "m") != 0
+        || in_range(c, c->line[K_V], K_V, "|v| =", norm3(s->v_icrf_m_s), 0.0,
+                    NADIR_MAX_SPEED_M_S, "m/s") != 0
+        || in_range(c, c->line[K_W], K_W, "|w| =", norm3(s->w_body_rad_s), 0.0,
+                    NADIR_MAX_RATE_RAD_S, "rad/s") != 0
+        || in_range(c, c->line[K_MASS], K_MASS, "", s->sc.mass_kg, NADIR_MIN_MASS_KG,
+                    NADIR_MAX_MASS_KG, "kg") != 0) {
+        return -1;
+    }
+    for (i = 0; i < 9; i++) {
+        double v = s->sc.inertia_kg_m2[i / 3][i % 3];
+        if (i % 4 == 0 ? pos_in_range(c, c->line[K_INERTIA], K_INERTIA, "moment", v,
+                                  NADIR_MIN_INERTIA_KG_M2, NADIR_MAX_INERTIA_KG_M2, "kg m^2")
+                       : in_range(c, c->line[K_INERTIA], K_INERTIA, "product", v,
+                                  -NADIR_MAX_INERTIA_KG_M2, NADIR_MAX_INERTIA_KG_M2,
+                                  "kg m^2")) {
+            return -1;
+        }
+    }
+    for (n = 0; n < s->sc.n_wheels; n++) {        /* bound: NADIR_MAX_WHEELS */
+        if (wheel_in_envelope(c, s, n) != 0) {
+            return -1;
+        }
+    }
+    for (n = 0; n < s->sc.n_surfaces; n++) {      /* bound: NADIR_MAX_SURFACES */
+        if (surface_in_envelope(c, s, n) != 0) {
+            return -1;
+        }
+    }
+    if ((s->have_wheel_torque
+         && comps_in_range(c, c->line[K_WHEEL_TORQUE], K_WHEEL_TORQUE, wheel_torque,
+                           n_wheel_torque, NADIR_MAX_WHEEL_TORQUE_N_M, "N m") != 0)
+        || comps_in_range(c, c->line[K_CONTROL], K_CONTROL, s->cmd.torque_body_N_m, 3,
+                          NADIR_MAX_TORQUE_N_M, "N m") != 0
+        || in_range(c, c->line[K_DENSITY], K_DENSITY, "", s->env.density_kg_m3, 0.0,
+                    NADIR_MAX_DENSITY_KG_M3, "kg/m^3") != 0
+        || in_range(c, c->line[K_FLUX], K_FLUX, "", s->env.solar_flux_W_m2, 0.0,
+                    NADIR_MAX_SOLAR_FLUX_W_M2, "W/m^2") != 0
+        || in_range(c, c->line[K_GM], K_GM, "", s->cfg.gm_m3_s2, 0.0, NADIR_MAX_GM_M3_S2,
+                    "m^3/s^2") != 0
+        || in_range(c, c->line[K_RE], K_RE, "", s->cfg.re_m, 0.0, NADIR_MAX_RADIUS_M, "m") != 0
+        || in_range(c, c->line[K_AREA], K_AREA, "", s->cfg.area_m2, 0.0, NADIR_MAX_AREA_M2,
+                    "m^2") != 0
+        || in_range(c, c->line[K_CD], K_CD, "", s->cfg.cd, 0.0, NADIR_MAX_CD, "") != 0
+        || in_range(c, c->line[K_CR], K_CR, "", s->cfg.cr, 0.0, NADIR_MAX_CR, "") != 0) {
+        return -1;
+    }
+    return 0;
+}
+
 /* One step from the initial state, as the run will take it. */
 static int trial_step(const pctx_t *c, const scn_t *s)
 {
@@ -980,8 +1126,12 @@ static int trial_step(const pctx_t *c, const scn_t *s)
         out = fail(c, 0, -1, "the initial state was rejected");
     } else if (scn_env(s, st, &work, &env) != 0
                || (rc = nadir_prop_step(p, st, env, &s->cmd, s->step_s)) < 0) {
-        out = fail(c, 0, -1, "the first step fails (%s): the models cannot be "
-                   "evaluated at the initial state", nadir_status_str(rc));
+        out = (rc == NADIR_ERESULT)
+              ? fail(c, 0, -1, "the first step fails (ERESULT): its result leaves the "
+                     "library's envelope (a rate, wheel speed, distance or speed beyond "
+                     "the limits of docs/scenario.md)")
+              : fail(c, 0, -1, "the first step fails (%s): the models cannot be "
+                     "evaluated at the initial state", nadir_status_str(rc));
     }
     free(p);
     free(st);
@@ -998,7 +1148,7 @@ static int finish(pctx_t *c, scn_t *s, const double *wheel_torque,
             return fail(c, 0, k, "missing (required)");
         }
     }
-    if (check_time(c, s) != 0) {
+    if (check_envelope(c, s, wheel_torque, n_wheel_torque) != 0 || check_time(c, s) != 0) {
         return -1;
     }
     if (s->cfg.gravity == NADIR_GRAVITY_NONE && (s->cfg.torques & NADIR_TORQUE_GG) != 0) {
