@@ -71,6 +71,16 @@ typedef struct {
  *                        definite; a surface with negative area or cd, a
  *                        normal that is not a unit vector, reflectivities
  *                        outside [0, 1] or summing above 1;
+ *          NADIR_ERANGE  a finite value outside the envelope
+ *                        (nadir/envelope.h): mass outside [NADIR_MIN_MASS_KG,
+ *                        NADIR_MAX_MASS_KG], an inertia element above
+ *                        NADIR_MAX_INERTIA_KG_M2 or a moment below
+ *                        NADIR_MIN_INERTIA_KG_M2; a wheel inertia outside
+ *                        [NADIR_MIN_WHEEL_INERTIA_KG_M2,
+ *                        NADIR_MAX_WHEEL_INERTIA_KG_M2], a torque, speed
+ *                        limit or friction above its NADIR_MAX_*; a surface
+ *                        area, cd or centre-of-pressure component above
+ *                        NADIR_MAX_AREA_M2, NADIR_MAX_CD, NADIR_MAX_ARM_M;
  *          NADIR_ELIMIT  more than NADIR_MAX_WHEELS wheels or
  *                        NADIR_MAX_SURFACES surfaces.
  * Notes:   reads only; the first problem found decides the code.
@@ -85,7 +95,10 @@ nadir_status_t nadir_sc_check(const nadir_sc_t *sc);
  *                     centre, Body coordinates, m, |r| > 0
  *          inertia    kg m^2, Body
  * Returned: torque_body_N_m
- * Returns: NADIR_OK; NADIR_EINVAL (NULL, non-finite, gm <= 0, r = 0).
+ * Returns: NADIR_OK; NADIR_EINVAL (NULL, non-finite, gm <= 0, r = 0);
+ *          NADIR_ERANGE (gm above NADIR_MAX_GM_M3_S2, |r| outside
+ *          [NADIR_MIN_RADIUS_M, NADIR_MAX_RADIUS_M], an inertia element
+ *          above NADIR_MAX_INERTIA_KG_M2).
  * Reference: Hughes, Spacecraft Attitude Dynamics (1986), §8.2, eq. (8.2.7);
  *            seed §0.2 (tau_G); CONVENTIONS.md.
  */
@@ -103,7 +116,9 @@ nadir_status_t nadir_torque_gravity_gradient(double gm_m3_s2,
  *                          co-rotating atmosphere, Body coordinates
  * Returned: force_body_N (may be NULL), torque_body_N_m
  * Returns: NADIR_OK; NADIR_EINVAL (NULL sc or torque, non-finite input,
- *          negative density, sc invalid counts).
+ *          negative density, sc invalid counts); NADIR_ERANGE (density
+ *          above NADIR_MAX_DENSITY_KG_M3, |v| above NADIR_MAX_SPEED_M_S).
+ *          sc is read as checked by nadir_sc_check.
  * Notes:   per plate with cos(theta) = n . v-hat > 0:
  *          F = -1/2 rho cd A |v|^2 cos(theta) v-hat, tau = c x F
  *          (CONVENTIONS.md; plates are not shadowed by each other).
@@ -124,7 +139,8 @@ nadir_status_t nadir_torque_aero(const nadir_sc_t *sc, double density_kg_m3,
  *          sun_body      unit vector towards the Sun, Body coordinates
  * Returned: force_body_N (may be NULL), torque_body_N_m
  * Returns: NADIR_OK; NADIR_EINVAL (NULL, non-finite, negative pressure,
- *          sun_body not a unit vector).
+ *          sun_body not a unit vector); NADIR_ERANGE (pressure above
+ *          NADIR_MAX_SOLAR_FLUX_W_M2 / c).
  * Notes:   per plate with cos(Theta) = n . s > 0:
  *          F = -P A cos(Theta) [(1 - rho_s) s + 2 (rho_s cos(Theta)
  *              + rho_d / 3) n], tau = c x F (CONVENTIONS.md).
@@ -143,7 +159,9 @@ nadir_status_t nadir_torque_srp(const nadir_sc_t *sc, double pressure_N_m2,
  * Given:   sc, w_body_rad_s (body rate relative to ICRF, Body),
  *          wheel_speed_rad_s (sc->n_wheels speeds relative to the body)
  * Returned: h_body_N_m_s
- * Returns: NADIR_OK; NADIR_EINVAL (NULL, non-finite, invalid sc counts).
+ * Returns: NADIR_OK; NADIR_EINVAL (NULL, non-finite, invalid sc counts);
+ *          NADIR_ERANGE (|w| above NADIR_MAX_RATE_RAD_S, a wheel speed
+ *          above NADIR_MAX_WHEEL_SPEED_RAD_S).
  */
 nadir_status_t nadir_sc_momentum(const nadir_sc_t *sc,
                                  const double w_body_rad_s[3],

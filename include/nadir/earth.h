@@ -311,6 +311,8 @@ nadir_status_t nadir_earth_omega_itrs(double xp_rad, double yp_rad,
  * Returns:
  *   NADIR_OK
  *   NADIR_EINVAL  a NULL pointer or a non-finite input element
+ *   NADIR_ERANGE  finite inputs so large that a result overflows (nothing
+ *                 written)
  *   On error the outputs are untouched.
  * Notes:
  *   Outputs may alias inputs.  R is not checked for orthonormality.
@@ -341,6 +343,8 @@ nadir_status_t nadir_earth_pv_icrf_to_itrs(double icrf_to_itrs[3][3],
  * Returns:
  *   NADIR_OK
  *   NADIR_EINVAL  a NULL pointer or a non-finite input element
+ *   NADIR_ERANGE  finite inputs so large that a result overflows (nothing
+ *                 written)
  *   On error the outputs are untouched.
  * Notes:
  *   Outputs may alias inputs.  R is not checked for orthonormality.

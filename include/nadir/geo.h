@@ -136,7 +136,8 @@ nadir_status_t nadir_geo_icrf_to_lvlh(const double r_icrf_m[3],
  * Returns:
  *   NADIR_OK
  *   NADIR_EINVAL  a pointer NULL, or an input NaN/Inf
- *   NADIR_ERANGE  as nadir_geo_icrf_to_lvlh
+ *   NADIR_ERANGE  as nadir_geo_icrf_to_lvlh, or finite inputs so large
+ *                 that the rate overflows (nothing written)
  * Notes:
  *   Exact for any orbit: the in-plane rate |h|/r^2 turns r^ about h^, and
  *   the acceleration normal to the orbit plane, a.h^, turns h^ about r^

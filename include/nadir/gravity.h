@@ -144,7 +144,9 @@ nadir_status_t nadir_gravity_accel_point_mass(double gm_m3_s2,
  *   NADIR_OK
  *   NADIR_EINVAL  a pointer NULL (j only when degree >= 2), an input
  *                 NaN/Inf, gm <= 0 or radius <= 0
- *   NADIR_ERANGE  degree outside 0..6, or |r| outside the range above
+ *   NADIR_ERANGE  degree outside 0..6, or |r| outside the range above,
+ *                 a |J_n| above NADIR_MAX_ZONAL_J or GM above
+ *                 NADIR_MAX_GM_M3_S2 (nadir/envelope.h)
  * Notes:
  *   a = GM/r^2 [ -rhat + sum_n J_n (R/r)^n (P'_{n+1}(u) rhat - P'_n(u) zhat) ]
  *   with u = z/r, from grad(P_n(z/r) / r^(n+1)) and the Legendre identity
@@ -259,6 +261,8 @@ nadir_status_t nadir_gravity_load_egm2008(nadir_gravity_model_t *model,
  *                 0..NADIR_MAX_GRAVITY_DEGREE, every Cbar, Sbar up to
  *                 degree finite, Sbar_n0 = 0, name NUL-terminated
  *   NADIR_EINVAL  model NULL, or any of the above not so
+ *   NADIR_ERANGE  GM above NADIR_MAX_GM_M3_S2, R above NADIR_MAX_RADIUS_M,
+ *                 a |Cbar| or |Sbar| above 1 (nadir/envelope.h)
  */
 nadir_status_t nadir_gravity_check_model(const nadir_gravity_model_t *model);
 

@@ -93,6 +93,7 @@
 
 #include "nadir/atmos.h"
 #include "nadir/body.h"
+#include "nadir/envelope.h"
 #include "nadir/gravity.h"
 #include "nadir/state.h"
 #include "nadir/status.h"
@@ -231,7 +232,11 @@ void nadir_env_default(nadir_env_t *env);
  * Returned: p   the propagator (untouched on error)
  * Returns: NADIR_OK; NADIR_EINVAL (NULL, invalid cfg: gm not finite and
  *          > 0, unknown gravity model or torque bits; invalid sc);
- *          NADIR_ELIMIT (as nadir_sc_check).
+ *          NADIR_ERANGE (a value of sc or cfg outside the envelope,
+ *          nadir/envelope.h: gm above NADIR_MAX_GM_M3_S2, re_m above
+ *          NADIR_MAX_RADIUS_M, |J_n| above NADIR_MAX_ZONAL_J, area, cd or cr
+ *          above NADIR_MAX_AREA_M2, NADIR_MAX_CD, NADIR_MAX_CR; as
+ *          nadir_sc_check); NADIR_ELIMIT (as nadir_sc_check).
  */
 nadir_status_t nadir_prop_init(nadir_prop_t *p, const nadir_sc_t *sc,
                                const nadir_prop_cfg_t *cfg);
@@ -249,7 +254,14 @@ nadir_status_t nadir_prop_init(nadir_prop_t *p, const nadir_sc_t *sc,
  *                             there are no wheels)
  * Returned: s   everything zeroed, then the ICRF parts, the wheels, and
  *               valid = NADIR_FRAME_BIT(NADIR_FRAME_ICRF)
- * Returns: NADIR_OK; NADIR_EINVAL (NULL, non-finite, bad quaternion norm).
+ * Returns: NADIR_OK; NADIR_EINVAL (NULL, non-finite, bad quaternion norm,
+ *          zero position with gravity or the gravity gradient);
+ *          NADIR_ERANGE (outside the envelope, nadir/envelope.h: the epoch
+ *          outside NADIR_TIME_TT_NS_MIN..MAX, |r| above NADIR_MAX_RADIUS_M
+ *          or, with gravity or the gravity gradient, below
+ *          NADIR_MIN_RADIUS_M, |v| above NADIR_MAX_SPEED_M_S, |w| above
+ *          NADIR_MAX_RATE_RAD_S, a wheel speed above that wheel's own
+ *          max_speed_rad_s).  On error s is untouched.
  * Notes:   the inputs may point into *s (they are read before s is
  *          written).
  */
@@ -268,7 +280,8 @@ nadir_status_t nadir_state_init(nadir_state_t *s, const nadir_prop_t *p,
  *          env   environment for the step, held for its length; NULL:
  *                computed from the models (see "Environment" above)
  *          cmd   commands (may be NULL: zero motor and control torque)
- *          dt_s  step, s, > 0 (rounded to 1 ns)
+ *          dt_s  step, s, in [NADIR_MIN_STEP_S, NADIR_MAX_STEP_S] (rounded
+ *                to 1 ns)
  * Returned: s    epoch, ICRF position/velocity/acceleration, ICRF
  *                attitude/rate/acceleration, wheel speeds, momenta and
  *                applied torques, sub-steps used, flags; valid = ICRF only
@@ -277,20 +290,36 @@ nadir_status_t nadir_state_init(nadir_state_t *s, const nadir_prop_t *p,
  *                         applied (sub-step cap, wheel torque clamp, wheel
  *                         speed limit, leap-table expiry, density-table
  *                         flux clamp: NADIR_FLAGS_LIMITS);
- *          NADIR_EINVAL   NULL p or s, non-finite anything, dt <= 0 (or
- *                         below 0.5 ns), a state quaternion whose norm is
- *                         more than 1e-6 from 1, zero position with gravity
- *                         or the gravity-gradient torque, negative density,
- *                         flux or a sun fraction outside [0, 1], a Sun
- *                         direction that is not a unit vector (radiation
- *                         torque on);
- *          NADIR_ERANGE   the epoch would leave the time range; a model is
+ *          NADIR_EINVAL   NULL p or s, non-finite anything, dt below
+ *                         NADIR_MIN_STEP_S (1 ns), a state quaternion whose
+ *                         norm is more than 1e-6 from 1, zero position with
+ *                         gravity or the gravity-gradient torque, negative
+ *                         density, flux or a sun fraction outside [0, 1], a
+ *                         Sun direction that is not a unit vector
+ *                         (radiation torque on);
+ *          NADIR_ERANGE   an input outside the envelope (nadir/envelope.h):
+ *                         dt above NADIR_MAX_STEP_S; the state's |r|, |v|,
+ *                         |w| or a wheel speed (above
+ *                         NADIR_MAX_WHEEL_SPEED_RAD_S); a control torque
+ *                         component above NADIR_MAX_TORQUE_N_M, a wheel
+ *                         command above NADIR_MAX_WHEEL_TORQUE_N_M; a
+ *                         density, |v_rel| or flux above its limit; the
+ *                         epoch outside or leaving the time range; a model
  *                         outside its range (below the density tables with
  *                         drag, an epoch outside 1900-2050 with the Sun or
- *                         Moon, inside half the Earth's radius).
- *          On a negative return the physical state is untouched (every
- *          member but `orbit`); the orbit integrator's memory may have
- *          been marked for a restart (its caches stay valid).
+ *                         Moon, inside half the Earth's radius);
+ *          NADIR_ERESULT  the step's result would leave the envelope (a
+ *                         non-finite value, |r|, |v|, |w| or a wheel speed
+ *                         beyond its limit): nothing of it is written.
+ *          On a negative return from the checks of the inputs nothing at
+ *          all is written (the whole of *s is unchanged).  After a model
+ *          error or NADIR_ERESULT the physical state is untouched (every
+ *          member but `orbit`), and the orbit integrator's memory is
+ *          marked for a restart (s->orbit.valid = 0; its caches stay
+ *          valid): the next step starts it again from the state.
+ *          Why not the whole state: the integrator advances its history in
+ *          place, and a copy of it (~4 kB) per step to restore it would
+ *          cost more than the step's checks.
  * Notes:   the body rate is read from att[ICRF].w_rad_s (ICRF axes).
  */
 nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
@@ -312,7 +341,8 @@ nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
  * Returned: s    s->orbit only (the physical state is not written)
  * Returns: NADIR_OK (also when the configuration has no orbit forces:
  *          nothing to start); NADIR_EINVAL and NADIR_ERANGE as
- *          nadir_prop_step, and then s->orbit is marked for a restart.
+ *          nadir_prop_step for the step and the state (nothing written);
+ *          a model error, and then s->orbit is marked for a restart.
  */
 nadir_status_t nadir_prop_start(const nadir_prop_t *p, nadir_state_t *s, double dt_s);
 

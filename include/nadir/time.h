@@ -5,7 +5,9 @@
  * J2000.0 (2000-01-01 12:00:00 TT = MJD 51544.5 TT).  Integer time cannot
  * drift: 10^7 steps of 0.1 s land exactly 10^6 s later.  Its range is
  * about +-292 years; the functions below accept UTC from 1972-01-01 (the
- * start of the leap-second system) to MJD NADIR_TIME_MJD_MAX.
+ * start of the leap-second system) to MJD NADIR_TIME_MJD_MAX, i.e. epochs
+ * NADIR_TIME_TT_NS_MIN .. NADIR_TIME_TT_NS_MAX, and refuse any other
+ * epoch before an int64 sum is formed (no overflow for any int64 input).
  *
  * Scales (CONVENTIONS.md "Time"):
  *   TT  = TAI + 32.184 s                     (exact, by definition)
