@@ -476,7 +476,6 @@ static void test_functions(void)
         double wb[3];
         int32_t d;
         double x, y2;
-        nadir_time_t t;
         make_sc(&sc);
         make_cfg(&cfg);
         make_env(&env);
@@ -515,7 +514,6 @@ static void test_functions(void)
         CHECK_EQ_INT(nadir_atmos_hp_flux(NULL, &x), NADIR_EINVAL);
         CHECK_EQ_INT(nadir_atmos_hp_apex_itrs(NULL, wb), NADIR_EINVAL);
         CHECK_EQ_INT(nadir_earth_omega_itrs(0.0, 0.0, NULL), NADIR_EINVAL);
-        (void)t;
     }
 }
 
@@ -572,7 +570,7 @@ static void test_init_structs(void)
     nadir_sc_t sc, sc1;
     nadir_prop_cfg_t cfg, cfg1;
     tally_t t = {"3a. nadir_prop_init: every sc and cfg field", 0, 0, 0, 0};
-    size_t off[128], n, i, j, mult;
+    size_t off[128], n, i, j;
     make_sc(&sc);
     make_cfg(&cfg);
     CHECK(sizeof(nadir_wheel_t) % sizeof(double) == 0);
@@ -580,7 +578,7 @@ static void test_init_structs(void)
     n = sc_fields(off);
     for (i = 0; i < n + sizeof cfg_fields / sizeof cfg_fields[0]; i++) {
         for (j = 0; j < NV + 2; j++) {
-            for (mult = 0; mult < 1; mult++) {   /* one pass per value */
+            {
                 double v;
                 nadir_status_t st;
                 sc1 = sc;
