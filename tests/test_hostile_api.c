@@ -628,6 +628,18 @@ static void test_init_structs(void)
             }
         }
     }
+    /* the field model's own GM and radius, with gravity = field */
+    cfg1 = cfg;
+    cfg1.gravity = NADIR_GRAVITY_FIELD;
+    cfg1.degree = 8;
+    CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg1), NADIR_OK);
+    cfg1.field.gm_m3_s2 = 1e30;
+    p0 = p;
+    CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg1), NADIR_ERANGE);
+    cfg1.field.gm_m3_s2 = cfg.field.gm_m3_s2;
+    cfg1.field.radius_m = 1e11;
+    CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg1), NADIR_ERANGE);
+    CHECK(memcmp(&p, &p0, sizeof p) == 0);
     tally_print(&t);
 }
 

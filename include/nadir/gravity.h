@@ -261,8 +261,6 @@ nadir_status_t nadir_gravity_load_egm2008(nadir_gravity_model_t *model,
  *                 0..NADIR_MAX_GRAVITY_DEGREE, every Cbar, Sbar up to
  *                 degree finite, Sbar_n0 = 0, name NUL-terminated
  *   NADIR_EINVAL  model NULL, or any of the above not so
- *   NADIR_ERANGE  GM above NADIR_MAX_GM_M3_S2, R above NADIR_MAX_RADIUS_M,
- *                 a |Cbar| or |Sbar| above 1 (nadir/envelope.h)
  */
 nadir_status_t nadir_gravity_check_model(const nadir_gravity_model_t *model);
 

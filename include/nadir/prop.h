@@ -234,7 +234,8 @@ void nadir_env_default(nadir_env_t *env);
  *          > 0, unknown gravity model or torque bits; invalid sc);
  *          NADIR_ERANGE (a value of sc or cfg outside the envelope,
  *          nadir/envelope.h: gm above NADIR_MAX_GM_M3_S2, re_m above
- *          NADIR_MAX_RADIUS_M, |J_n| above NADIR_MAX_ZONAL_J, area, cd or cr
+ *          NADIR_MAX_RADIUS_M (also the field's GM and radius with
+ *          NADIR_GRAVITY_FIELD), |J_n| above NADIR_MAX_ZONAL_J, area, cd or cr
  *          above NADIR_MAX_AREA_M2, NADIR_MAX_CD, NADIR_MAX_CR; as
  *          nadir_sc_check); NADIR_ELIMIT (as nadir_sc_check).
  */

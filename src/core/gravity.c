@@ -487,9 +487,6 @@ nadir_status_t nadir_gravity_check_model(const nadir_gravity_model_t *model)
         model->degree < 0 || model->degree > NADIR_MAX_GRAVITY_DEGREE) {
         return NADIR_EINVAL;
     }
-    if (model->gm_m3_s2 > NADIR_MAX_GM_M3_S2 || model->radius_m > NADIR_MAX_RADIUS_M) {
-        return NADIR_ERANGE;
-    }
     for (k = 0; k < NADIR_GRAVITY_NAME_LEN; k++) {
         if (model->name[k] == '\0') {
             nul = 1;
@@ -507,10 +504,6 @@ nadir_status_t nadir_gravity_check_model(const nadir_gravity_model_t *model)
             k = NADIR_GRAVITY_INDEX(n, m);
             if (!isfinite(model->c[k]) || !isfinite(model->s[k])) {
                 return NADIR_EINVAL;
-            }
-            /* fully normalised coefficients of a body: |C|, |S| <= 1 */
-            if (fabs(model->c[k]) > 1.0 || fabs(model->s[k]) > 1.0) {
-                return NADIR_ERANGE;
             }
         }
     }

@@ -114,6 +114,10 @@ nadir_status_t nadir_orbit_check_cfg(const nadir_prop_cfg_t *cfg)
         if (nadir_gravity_check_model(&cfg->field) != NADIR_OK) {
             return NADIR_EINVAL;
         }
+        if (cfg->field.gm_m3_s2 > NADIR_MAX_GM_M3_S2
+            || cfg->field.radius_m > NADIR_MAX_RADIUS_M) {
+            return NADIR_ERANGE;    /* the envelope, nadir/envelope.h */
+        }
         if (cfg->degree < 2 || cfg->degree > cfg->field.degree) {
             return NADIR_ERANGE;
         }
