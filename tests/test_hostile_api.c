@@ -853,6 +853,57 @@ static void test_step_fields(void)
     CHECK(input_refusals_unchanged > 0);
 }
 
+/* nadir_frames_sync from ICRF: every field of the ICRF parts. */
+static void test_frames_fields(void)
+{
+    static nadir_state_t s, s0, base;
+    nadir_frames_cfg_t fc;
+    tally_t t = {"3f. nadir_frames_sync: every ICRF field", 0, 0, 0, 0};
+    size_t i, j, nf = (sizeof(nadir_pos_t) + sizeof(nadir_att_t)) / sizeof(double);
+    memset(&fc, 0, sizeof fc);
+    fc.have_site = 1;
+    fc.site_lat_rad = 0.6;
+    fc.site_lon_rad = -1.9;
+    fc.site_h_m = 100.0;
+    CHECK_EQ_INT(nadir_state_init(&base, &g_p, epoch(), R0, V0, Q0, W0, WS0), NADIR_OK);
+    for (i = 0; i < nf; i++) {
+        for (j = 0; j < NV + 2; j++) {
+            double *f, o;
+            nadir_status_t st;
+            long bad0 = t.bad;
+            s = base;
+            f = (i < sizeof(nadir_pos_t) / sizeof(double))
+                ? (double *)(void *)&s.pos[NADIR_FRAME_ICRF] + i
+                : (double *)(void *)&s.att[NADIR_FRAME_ICRF] + (i - sizeof(nadir_pos_t)
+                                                                   / sizeof(double));
+            o = *f;
+            *f = (j < NV) ? hostile[j] : (j == NV ? o * 1e9 + 1e9 : -o * 1e9 - 1e9);
+            s0 = s;
+            st = nadir_frames_sync(&fc, &s, NADIR_FRAME_ICRF);
+            t.cases++;
+            if (st < 0) {
+                t.refused++;
+                if (memcmp(&s, &s0, sizeof s) != 0) {
+                    t.bad++;
+                    printf("FAIL frames_sync refused field %zu = %g but changed s\n", i, *f);
+                }
+            } else {
+                t.ok++;
+                if (!all_finite(s.pos[0].r_m, sizeof(nadir_pos_t) * NADIR_FRAME_COUNT
+                                                  / sizeof(double))
+                    || !all_finite(s.att[0].q_frame_body, sizeof(nadir_att_t) * NADIR_FRAME_COUNT
+                                                              / sizeof(double))) {
+                    t.bad++;
+                    printf("FAIL frames_sync accepted field %zu (value %zu): non-finite frames\n",
+                           i, j);
+                }
+            }
+            CHECK(t.bad == bad0);
+        }
+    }
+    tally_print(&t);
+}
+
 /* ---- class 4: epochs ---------------------------------------------------- */
 
 static void test_epochs(void)
@@ -1178,6 +1229,7 @@ int main(void)
     test_init_structs();
     test_state_init();
     test_step_fields();
+    test_frames_fields();
     test_epochs();
     test_results();
     return HARNESS_DONE();
