@@ -247,13 +247,13 @@ nadir_status_t nadir_time_add(nadir_time_t t, double dt_s, nadir_time_t *out,
 double nadir_time_diff_s(nadir_time_t a, nadir_time_t b)
 {
     int64_t d;
-    if ((b.tt_ns < 0 && a.tt_ns > INT64_MAX + b.tt_ns)
-        || (b.tt_ns > 0 && a.tt_ns < INT64_MIN + b.tt_ns)) {
-        /* the difference does not fit in int64: whole seconds apart */
-        return ((double)(a.tt_ns / NS_PER_S) - (double)(b.tt_ns / NS_PER_S))
+    if (!epoch_in_range(a) || !epoch_in_range(b)) {
+        /* outside the range the difference may not fit in int64: whole
+         * seconds and nanoseconds apart (each difference fits) */
+        return (double)(a.tt_ns / NS_PER_S - b.tt_ns / NS_PER_S)
                + (double)(a.tt_ns % NS_PER_S - b.tt_ns % NS_PER_S) * 1e-9;
     }
-    d = a.tt_ns - b.tt_ns;
+    d = a.tt_ns - b.tt_ns;      /* |d| < 7.1e18 inside the range */
     return (double)(d / NS_PER_S) + (double)(d % NS_PER_S) * 1e-9;
 }
 
