@@ -362,7 +362,11 @@ int cmd_propagate(int argc, char **argv)
                     nadir_time_diff_s(s.t, sc.t0), nadir_status_str(st),
                     st == NADIR_ERANGE ? " (a model left its range: e.g. the orbit fell "
                                          "below 110 km with drag, or a model's time span "
-                                         "ended)" : "");
+                                         "ended)"
+                    : st == NADIR_ERESULT ? " (its result would leave the library's envelope: "
+                                            "a body rate, wheel speed, distance or speed beyond "
+                                            "the limits of docs/scenario.md)"
+                    : "");
             rc = 1;
             break;
         }
