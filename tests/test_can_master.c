@@ -269,10 +269,24 @@ static void test_preop_start(void)
     run_ms(250);
     CHECK_EQ_INT(status_of(1).state, NADIR_WHEEL_STATE_STOPPED);
     CHECK_EQ_INT(status_of(1).faults, 0); /* heartbeat keeps it supervised */
-    /* the wheel drops to pre-op by itself (e.g. another master): restarted */
-    rw_node_rx(&bus.node[0], &(nadir_can_frame_t){0, 2, 0, {0x80, 1}}, bus.now);
-    CHECK(until_state(0, NADIR_WHEEL_STATE_PREOP, 150) >= 0);
-    CHECK(until_state(0, NADIR_WHEEL_STATE_OP, 150) >= 0);
+    /* the wheel drops to pre-op by itself (e.g. another master): its
+     * statuses stop before its heartbeat says why, so it is silent first,
+     * and comes back through the recovery procedure (reset, boot-up,
+     * start, 10 statuses and 2 heartbeats) */
+    {
+        unsigned r0 = bus.nmt_sent[NADIR_RWBUS_NMT_RESET_COMM];
+        long t;
+        rw_node_rx(&bus.node[0], &(nadir_can_frame_t){0, 2, 0, {0x80, 1}}, bus.now);
+        CHECK(until_state(0, NADIR_WHEEL_STATE_FAILED, 150) >= 0);
+        t = until_state(0, NADIR_WHEEL_STATE_OP, 500);
+        printf("wheel dropped to pre-op by itself: operational again %ld ms "
+               "after it was failed\n", t);
+        /* its pre-op heartbeat (<= 100 ms), then 2 operational heartbeat
+         * periods after the boot-up: 300 ms */
+        CHECK(t >= 200 && t <= 310);
+        CHECK_EQ_INT(bus.nmt_sent[NADIR_RWBUS_NMT_RESET_COMM], r0 + 1u);
+        CHECK_EQ_INT(bus.m.w[0].c.recoveries, 1);
+    }
     /* NMT to all */
     CHECK_EQ_INT(nadir_rw_master_nmt(&bus.m, 0, NADIR_RWBUS_NMT_START, bus.now), 0);
     CHECK(until_state(1, NADIR_WHEEL_STATE_OP, 150) >= 0);
@@ -582,6 +596,8 @@ static void test_foreign_frames(void)
     CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), NADIR_OK);
     nadir_rw_master_rx(&bus.m, &f, bus.now);
     CHECK_EQ_INT(bus.m.c.foreign, 2);
+    CHECK_EQ_INT(bus.m.c.foreign_cmd, 1);
+    CHECK_EQ_INT(bus.m.c.foreign_sync, 1);
     /* unknown ids and malformed frames of unconfigured nodes: counted only */
     f.id = 0x5A1; f.dlc = 8; f.flags = 0;
     nadir_rw_master_rx(&bus.m, &f, bus.now);
@@ -593,8 +609,11 @@ static void test_foreign_frames(void)
     CHECK_EQ_INT(bus.m.stats.rejected[NADIR_RWBUS_REJ_DLC], 1);
     CHECK_EQ_INT(bus.m.stats.rejected[NADIR_RWBUS_REJ_FORMAT], 1);
     step_ms();
-    CHECK_EQ_INT(status_of(0).faults, 0);
-    CHECK_EQ_INT(status_of(1).faults, 0);
+    /* the foreign command failed wheel 1; the SYNC is seen on both */
+    CHECK_EQ_INT(status_of(0).faults, NADIR_WHEEL_FAULT_FOREIGN | NADIR_WHEEL_FAULT_UNTRUSTED);
+    CHECK_EQ_INT(status_of(0).state, NADIR_WHEEL_STATE_FAILED);
+    CHECK_EQ_INT(status_of(1).faults, NADIR_WHEEL_FAULT_FOREIGN);
+    CHECK_EQ_INT(status_of(1).state, NADIR_WHEEL_STATE_OP);
     nadir_rw_master_rx(NULL, &f, bus.now);
     nadir_rw_master_rx(&bus.m, NULL, bus.now);
     nadir_rw_master_tick(NULL, bus.now);

@@ -3,11 +3,13 @@
  *
  * Faults are kept as "last seen" times per bit: a condition observed in a
  * frame (a wheel fault bit, an EMCY, a malformed frame, an unexpected
- * boot-up, a babbling window, a bus error) refreshes its time, and the bit
- * is reported while the last sighting is younger than cfg.fault_hold_ns.
- * Only SILENT is live: it is set by the timers and cleared by the next valid
- * frame.  Rising and falling edges of the reported set become events at
- * each tick.
+ * boot-up, a babbling window, a bus error, an implausible value, another
+ * master's frame) refreshes its time, and the bit is reported while the
+ * last sighting is younger than cfg.fault_hold_ns.  SILENT and UNTRUSTED
+ * are live: SILENT is set by the timers and cleared by the next valid
+ * frame, UNTRUSTED is set by an implausible frame, a foreign command or a
+ * silence and cleared only by the recovery procedure (rw_master.h).
+ * Rising and falling edges of the reported set become events at each tick.
  */
 #include "rw_master.h"
 
@@ -23,6 +25,7 @@
 
 void nadir_rw_master_default_cfg(nadir_rw_master_cfg_t *cfg)
 {
+    size_t i;
     if (cfg == NULL) {
         return;
     }
@@ -36,6 +39,23 @@ void nadir_rw_master_default_cfg(nadir_rw_master_cfg_t *cfg)
     cfg->max_temp_C = 80.0;
     cfg->max_speed_rad_s = 0.0;
     cfg->use_sync = 0;
+    for (i = 0; i < NADIR_MAX_WHEELS; i++) {
+        nadir_rw_sheet_t *h = &cfg->sheet[i];
+        h->max_speed_rad_s = 600.0;
+        h->max_torque_N_m = 5e-3;
+        h->inertia_kg_m2 = 1e-4;
+        h->max_current_A = 1.0;
+        h->min_bus_V = 10.0;
+        h->max_bus_V = 45.0;
+        h->min_temp_C = -60.0;
+        h->max_temp_C = 150.0;
+    }
+    cfg->overspeed_margin = 0.05;
+    cfg->speed_margin = 0.25;
+    cfg->accel_margin = 2.0;
+    cfg->jitter_ns = 50000000ULL;
+    cfg->recover_statuses = 10;
+    cfg->recover_heartbeats = 2;
 }
 
 static void push_event(nadir_rw_master_t *m, uint64_t t, uint8_t node,
@@ -81,6 +101,9 @@ static uint32_t reported(const nadir_rw_master_t *m, const nadir_rw_wheel_t *w,
     if (w->silent) {
         f |= NADIR_WHEEL_FAULT_SILENT;
     }
+    if (w->untrusted) {
+        f |= NADIR_WHEEL_FAULT_UNTRUSTED;
+    }
     if (m->bus_off || (m->bus_fault_seen &&
                        now - m->t_bus_fault_ns <= m->cfg.fault_hold_ns)) {
         f |= NADIR_WHEEL_FAULT_BUS;
@@ -88,16 +111,71 @@ static uint32_t reported(const nadir_rw_master_t *m, const nadir_rw_wheel_t *w,
     return f;
 }
 
+/* the state the flight software sees: FAILED while untrusted */
+static nadir_wheel_state_t shown(const nadir_rw_wheel_t *w)
+{
+    return w->untrusted ? NADIR_WHEEL_STATE_FAILED : w->st.state;
+}
+
+/* st.state is the wheel's state on the wire; an event when the shown
+ * state changes */
 static void set_state(nadir_rw_master_t *m, nadir_rw_wheel_t *w, size_t i,
                       nadir_wheel_state_t s, uint64_t now)
 {
+    nadir_wheel_state_t before = shown(w);
     if (w->st.state != s) {
         w->st.state = s;
         if (s == NADIR_WHEEL_STATE_OP) {
             w->t_op_ns = now;
         }
-        push_event(m, now, (uint8_t)(i + 1u), NADIR_RW_EV_STATE, (uint16_t)s,
-                   reported(m, w, now));
+    }
+    if (shown(w) != before) {
+        push_event(m, now, (uint8_t)(i + 1u), NADIR_RW_EV_STATE,
+                   (uint16_t)shown(w), reported(m, w, now));
+    }
+}
+
+/* the wheel cannot be trusted: FAILED until the recovery procedure */
+static void distrust(nadir_rw_master_t *m, nadir_rw_wheel_t *w, size_t i,
+                     uint64_t now)
+{
+    nadir_wheel_state_t before = shown(w);
+    w->untrusted = 1;
+    w->phase = 0;
+    w->reset_soon = 1;
+    w->good_statuses = w->good_hbs = 0;
+    if (shown(w) != before) {
+        push_event(m, now, (uint8_t)(i + 1u), NADIR_RW_EV_STATE,
+                   (uint16_t)NADIR_WHEEL_STATE_FAILED, reported(m, w, now));
+    }
+}
+
+/* an implausible frame: its bits, an event, the wheel distrusted */
+static void implausible(nadir_rw_master_t *m, nadir_rw_wheel_t *w, size_t i,
+                        uint32_t bits, uint16_t can_id, uint64_t now)
+{
+    observe(w, bits, now);
+    w->c.implausible++;
+    m->c.implausible++;
+    push_event(m, now, (uint8_t)(i + 1u), NADIR_RW_EV_IMPLAUSIBLE, can_id, bits);
+    distrust(m, w, i, now);
+}
+
+/* recovery: enough plausible statuses and operational heartbeats after the
+ * boot-up that answered our reset */
+static void maybe_recovered(nadir_rw_master_t *m, nadir_rw_wheel_t *w,
+                            size_t i, uint64_t now)
+{
+    if (w->untrusted && w->phase == 2 &&
+        w->st.state == NADIR_WHEEL_STATE_OP &&
+        w->good_statuses >= m->cfg.recover_statuses &&
+        w->good_hbs >= m->cfg.recover_heartbeats) {
+        w->untrusted = 0;
+        w->phase = 0;
+        w->reset_soon = 0;
+        w->c.recoveries++;
+        push_event(m, now, (uint8_t)(i + 1u), NADIR_RW_EV_STATE,
+                   (uint16_t)shown(w), reported(m, w, now));
     }
 }
 
@@ -152,11 +230,31 @@ nadir_status_t nadir_rw_master_init(nadir_rw_master_t *m,
         c.silent_periods == 0 || c.retry_ns == 0 ||
         c.babble_window_ns == 0 || c.babble_frames == 0 ||
         !isfinite(c.max_temp_C) || c.max_temp_C <= 0.0 ||
-        !isfinite(c.max_speed_rad_s) || c.max_speed_rad_s < 0.0) {
+        !isfinite(c.max_speed_rad_s) || c.max_speed_rad_s < 0.0 ||
+        !(c.overspeed_margin >= 0.0 && c.overspeed_margin <= 10.0) ||
+        !(c.speed_margin >= 0.0 && c.speed_margin <= 10.0) ||
+        !(c.accel_margin >= 1.0 && c.accel_margin <= 100.0) ||
+        c.jitter_ns > 1000000000ULL ||
+        c.recover_statuses == 0 || c.recover_statuses > 1000u ||
+        c.recover_heartbeats == 0 || c.recover_heartbeats > 1000u) {
         return NADIR_EINVAL;
     }
     if (n == 0 || n > NADIR_MAX_WHEELS) {
         return NADIR_ELIMIT;
+    }
+    for (i = 0; i < n; i++) {
+        const nadir_rw_sheet_t *h = &c.sheet[i];
+        /* the comparisons are false for NaN: refused */
+        if (!(h->max_speed_rad_s > 0.0 && h->max_speed_rad_s <= 1e5) ||
+            !(h->max_torque_N_m > 0.0 && h->max_torque_N_m <= 1e3) ||
+            !(h->inertia_kg_m2 > 0.0 && h->inertia_kg_m2 <= 1e3) ||
+            !(h->max_current_A > 0.0 && h->max_current_A <= 1e4) ||
+            !(h->min_bus_V >= 0.0 && h->max_bus_V > h->min_bus_V &&
+              h->max_bus_V <= 1e4) ||
+            !(h->min_temp_C >= -273.15 && h->max_temp_C > h->min_temp_C &&
+              h->max_temp_C <= 1e4)) {
+            return NADIR_EINVAL;
+        }
     }
     m->cfg = c;
     m->n = n;
@@ -170,6 +268,10 @@ nadir_status_t nadir_rw_master_init(nadir_rw_master_t *m,
     }
     m->c.tx_frames = m->c.tx_errors = m->c.rx_frames = 0;
     m->c.foreign = m->c.unconfigured = m->c.bus_events = 0;
+    m->c.foreign_cmd = m->c.foreign_nmt = m->c.foreign_sync = 0;
+    m->c.implausible = 0;
+    m->t_foreign_ev_ns = 0;
+    m->foreign_ev_seen = 0;
     m->c.events_lost = 0;
     m->c.last_tx_error = 0;
     m->t_open_ns = now_ns;
@@ -191,6 +293,19 @@ nadir_status_t nadir_rw_master_init(nadir_rw_master_t *m,
         w->st.t_status_ns = 0;
         w->c.frames = w->c.bad_frames = w->c.reboots = w->c.silences = 0;
         w->c.emcys = w->c.babbles = w->c.cmds_sent = w->c.cmds_skipped = 0;
+        w->c.implausible = w->c.foreign = w->c.recoveries = w->c.resets = 0;
+        w->sheet = c.sheet[i];
+        w->spd_ref = 0.0;
+        w->t_spd_ns = 0;
+        for (b = 0; b < NADIR_RW_ECHO_RING; b++) {
+            w->ring_seq[b] = w->ring_mode[b] = 0;
+        }
+        w->ring_n = w->ring_head = 0;
+        w->booted = 0;
+        w->untrusted = 0;
+        w->phase = 0;
+        w->reset_soon = 0;
+        w->good_statuses = w->good_hbs = 0;
         w->t_heard_ns = w->t_hb_ns = w->t_op_ns = 0;
         w->t_nmt_ns = w->t_reset_ns = 0;
         w->t_win_ns = now_ns;
@@ -256,20 +371,84 @@ static int claimed_wheel(const nadir_rw_master_t *m, const nadir_can_frame_t *f)
     return (int)node - 1;
 }
 
+/* A frame with one of the master's own identifiers (NMT 0x000, SYNC 0x080,
+ * command 0x200 + n), valid or not: this master never receives its own
+ * frames (SocketCAN does not loop a socket's frames back to it), so it
+ * comes from another master.  Returns 1 if it was one. */
+static int rx_foreign(nadir_rw_master_t *m, const nadir_can_frame_t *f,
+                      uint64_t now)
+{
+    uint32_t id = f->id, target;
+    size_t i, lo, hi;
+    if (f->flags != 0 || id > 0x7FFu) {
+        return 0;
+    }
+    if (id == NADIR_RWBUS_ID_NMT) {
+        m->c.foreign_nmt++;
+        target = f->dlc >= 2u ? f->data[1] : 0u;
+    } else if (id == NADIR_RWBUS_ID_SYNC) {
+        m->c.foreign_sync++;
+        target = 0;
+    } else if ((id & 0x780u) == NADIR_RWBUS_FC_CMD && (id & 0x7Fu) != 0u) {
+        m->c.foreign_cmd++;
+        target = id & 0x7Fu;
+    } else {
+        return 0;
+    }
+    m->c.foreign++;
+    if (target > m->n) {
+        return 1; /* for a node we do not have */
+    }
+    lo = target == 0 ? 0 : (size_t)target - 1u;
+    hi = target == 0 ? m->n : (size_t)target;
+    for (i = lo; i < hi; i++) {
+        nadir_rw_wheel_t *w = &m->w[i];
+        w->c.foreign++;
+        observe(w, NADIR_WHEEL_FAULT_FOREIGN, now);
+        if ((id & 0x780u) == NADIR_RWBUS_FC_CMD) {
+            /* someone else may be driving it: not trusted */
+            distrust(m, w, i, now);
+        }
+    }
+    /* one event per hold time: a flood must not flush the log */
+    if (!m->foreign_ev_seen || now - m->t_foreign_ev_ns > m->cfg.fault_hold_ns) {
+        m->foreign_ev_seen = 1;
+        m->t_foreign_ev_ns = now;
+        push_event(m, now, (uint8_t)(target > 255u ? 0u : target),
+                   NADIR_RW_EV_FOREIGN, (uint16_t)id, NADIR_WHEEL_FAULT_FOREIGN);
+    }
+    return 1;
+}
+
 static void rx_heartbeat(nadir_rw_master_t *m, nadir_rw_wheel_t *w, size_t i,
                          uint8_t hb, uint64_t now)
 {
+    int asked;
     w->t_hb_ns = now;
     switch (hb) {
     case NADIR_RWBUS_HB_BOOTUP:
         /* expected after power-up (still UNKNOWN) or a reset we sent */
-        if (w->st.state != NADIR_WHEEL_STATE_UNKNOWN &&
-            !(w->t_reset_ns != 0 && now - w->t_reset_ns <= m->cfg.retry_ns)) {
+        asked = w->t_reset_ns != 0 && now - w->t_reset_ns <= m->cfg.retry_ns;
+        if (w->st.state != NADIR_WHEEL_STATE_UNKNOWN && !asked) {
             w->c.reboots++;
             observe(w, NADIR_WHEEL_FAULT_REBOOT, now);
         }
+        if (w->untrusted) {
+            if (asked && w->phase == 1) {
+                /* the answer to our recovery reset: start counting */
+                w->phase = 2;
+                w->good_statuses = w->good_hbs = 0;
+            } else {
+                /* a boot-up nobody asked for (or another node taking the
+                 * id) does not clear FAILED: reset it ourselves */
+                w->phase = 0;
+                w->reset_soon = 1;
+            }
+        }
         w->t_reset_ns = 0;
         w->have_seq = 0;
+        w->ring_n = 0;
+        w->booted = 1;
         set_state(m, w, i, NADIR_WHEEL_STATE_BOOT, now);
         /* nothing to configure: start it at once if wanted */
         w->nmt_pending = w->want_op;
@@ -287,6 +466,10 @@ static void rx_heartbeat(nadir_rw_master_t *m, nadir_rw_wheel_t *w, size_t i,
     case NADIR_RWBUS_HB_OP:
         set_state(m, w, i, NADIR_WHEEL_STATE_OP, now);
         w->nmt_pending = 0;
+        if (w->untrusted && w->phase == 2) {
+            w->good_hbs++;
+            maybe_recovered(m, w, i, now);
+        }
         break;
     default: /* stopped */
         set_state(m, w, i, NADIR_WHEEL_STATE_STOPPED, now);
@@ -295,9 +478,86 @@ static void rx_heartbeat(nadir_rw_master_t *m, nadir_rw_wheel_t *w, size_t i,
     }
 }
 
+/* index of the newest command sent whose sequence byte is seq, or -1 */
+static int ring_find(const nadir_rw_wheel_t *w, uint8_t seq)
+{
+    unsigned k;
+    for (k = 1; k <= w->ring_n; k++) {
+        unsigned j = (w->ring_head + NADIR_RW_ECHO_RING - k) % NADIR_RW_ECHO_RING;
+        if (w->ring_seq[j] == seq) {
+            return (int)j;
+        }
+    }
+    return -1;
+}
+
+static void ring_push(nadir_rw_wheel_t *w, uint8_t seq, uint8_t mode)
+{
+    w->ring_seq[w->ring_head] = seq;
+    w->ring_mode[w->ring_head] = mode;
+    w->ring_head = (uint8_t)((w->ring_head + 1u) % NADIR_RW_ECHO_RING);
+    if (w->ring_n < NADIR_RW_ECHO_RING) {
+        w->ring_n++;
+    }
+}
+
+/* plausibility of a status against the data sheet and what was sent;
+ * returns the NADIR_WHEEL_FAULT_IMPL_* / MODE / ECHO bits it violates */
+static uint32_t check_status(const nadir_rw_master_t *m,
+                             const nadir_rw_wheel_t *w,
+                             const nadir_rwbus_status_t *s, uint64_t now)
+{
+    const nadir_rw_sheet_t *h = &w->sheet;
+    uint32_t bad = 0;
+    double v = fabs(s->speed_rad_s);
+    if (v > h->max_speed_rad_s * (1.0 + m->cfg.speed_margin)) {
+        bad |= NADIR_WHEEL_FAULT_IMPL_SPEED;
+    }
+    if (w->t_spd_ns != 0) {
+        /* |dOmega| <= margin * (tau_max / J) * (dt + jitter) + 2 LSB */
+        double dt = (double)(now - w->t_spd_ns) * 1e-9 +
+                    (double)m->cfg.jitter_ns * 1e-9;
+        double lim = m->cfg.accel_margin * h->max_torque_N_m / h->inertia_kg_m2 *
+                     dt + 2.0 * NADIR_RWBUS_SPEED_LSB;
+        if (fabs(s->speed_rad_s - w->spd_ref) > lim) {
+            bad |= NADIR_WHEEL_FAULT_IMPL_ACCEL;
+        }
+    }
+    if (fabs(s->current_A) > h->max_current_A) {
+        bad |= NADIR_WHEEL_FAULT_IMPL_CURRENT;
+    }
+    if (w->ring_n > 0) {
+        int j = ring_find(w, s->echo_seq);
+        if (j < 0) {
+            bad |= NADIR_WHEEL_FAULT_ECHO;
+        } else if (s->mode != NADIR_RWBUS_MODE_IDLE &&
+                   s->mode != w->ring_mode[j]) {
+            /* IDLE is always possible: timed out, latched fault, restart */
+            bad |= NADIR_WHEEL_FAULT_MODE;
+        }
+    } else if (w->booted && s->mode != NADIR_RWBUS_MODE_IDLE) {
+        /* a wheel that booted has applied no command since */
+        bad |= NADIR_WHEEL_FAULT_MODE;
+    }
+    return bad;
+}
+
 static void rx_status(nadir_rw_master_t *m, nadir_rw_wheel_t *w, size_t i,
                       const nadir_rwbus_status_t *s, uint64_t now)
 {
+    uint32_t bad = check_status(m, w, s, now);
+    if (bad != 0) {
+        /* not taken: the values stay the last plausible ones */
+        implausible(m, w, i, bad,
+                    (uint16_t)(NADIR_RWBUS_FC_STATUS + i + 1u), now);
+        return;
+    }
+    if (w->ring_n == 0) {
+        /* adopted (or just booted): what it applies now is its origin */
+        ring_push(w, s->echo_seq, s->mode);
+    }
+    w->spd_ref = s->speed_rad_s;
+    w->t_spd_ns = now;
     /* a node sends PDOs only when operational (CiA 301 §7.3.2.2) */
     set_state(m, w, i, NADIR_WHEEL_STATE_OP, now);
     w->nmt_pending = 0;
@@ -313,15 +573,33 @@ static void rx_status(nadir_rw_master_t *m, nadir_rw_wheel_t *w, size_t i,
         w->st.echo_seq = s->echo_seq;
     }
     observe(w, nadir_rw_master_map_wheel_faults(s->faults), now);
-    if (m->cfg.max_speed_rad_s > 0.0 &&
-        fabs(s->speed_rad_s) > m->cfg.max_speed_rad_s) {
+    if ((m->cfg.max_speed_rad_s > 0.0 &&
+         fabs(s->speed_rad_s) > m->cfg.max_speed_rad_s) ||
+        fabs(s->speed_rad_s) > w->sheet.max_speed_rad_s *
+                                   (1.0 + m->cfg.overspeed_margin)) {
         observe(w, NADIR_WHEEL_FAULT_OVERSPEED, now);
+    }
+    if (w->untrusted && w->phase == 2) {
+        w->good_statuses++;
+        maybe_recovered(m, w, i, now);
     }
 }
 
-static void rx_hk(nadir_rw_master_t *m, nadir_rw_wheel_t *w,
+static void rx_hk(nadir_rw_master_t *m, nadir_rw_wheel_t *w, size_t i,
                   const nadir_rwbus_hk_t *h, uint64_t now)
 {
+    const nadir_rw_sheet_t *sh = &w->sheet;
+    uint32_t bad = 0;
+    if (h->bus_V < sh->min_bus_V || h->bus_V > sh->max_bus_V) {
+        bad |= NADIR_WHEEL_FAULT_IMPL_VOLTAGE;
+    }
+    if (h->temp_C < sh->min_temp_C || h->temp_C > sh->max_temp_C) {
+        bad |= NADIR_WHEEL_FAULT_IMPL_TEMP;
+    }
+    if (bad != 0) {
+        implausible(m, w, i, bad, (uint16_t)(NADIR_RWBUS_FC_HK + i + 1u), now);
+        return;
+    }
     w->st.temp_C = h->temp_C;
     w->st.bus_V = h->bus_V;
     w->st.torque_N_m = h->torque_N_m;
@@ -344,6 +622,10 @@ void nadir_rw_master_rx(nadir_rw_master_t *m, const nadir_can_frame_t *f,
         return;
     }
     m->c.rx_frames++;
+    if (rx_foreign(m, f, now_ns)) {
+        (void)nadir_rwbus_decode(f, &msg, NULL, &m->stats); /* counted */
+        return;
+    }
     k = claimed_wheel(m, f);
     if (k >= 0) {
         /* babbling: too many frames carrying its id, valid or not */
@@ -369,8 +651,7 @@ void nadir_rw_master_rx(nadir_rw_master_t *m, const nadir_can_frame_t *f,
     }
     if (msg.kind == NADIR_RWBUS_NMT || msg.kind == NADIR_RWBUS_SYNC ||
         msg.kind == NADIR_RWBUS_CMD) {
-        m->c.foreign++;
-        return;
+        return; /* cannot happen: rx_foreign took them */
     }
     if (msg.node > m->n) {
         m->c.unconfigured++;
@@ -393,6 +674,12 @@ void nadir_rw_master_rx(nadir_rw_master_t *m, const nadir_can_frame_t *f,
             set_state(m, w, i, NADIR_WHEEL_STATE_UNKNOWN, now_ns);
         }
     }
+    if (w->untrusted && w->phase != 2 &&
+        !(msg.kind == NADIR_RWBUS_HEARTBEAT &&
+          msg.u.hb.state == NADIR_RWBUS_HB_BOOTUP)) {
+        /* heard, but not through the procedure: reset it (when allowed) */
+        w->reset_soon = 1;
+    }
     switch (msg.kind) {
     case NADIR_RWBUS_HEARTBEAT:
         rx_heartbeat(m, w, i, msg.u.hb.state, now_ns);
@@ -401,7 +688,7 @@ void nadir_rw_master_rx(nadir_rw_master_t *m, const nadir_can_frame_t *f,
         rx_status(m, w, i, &msg.u.status, now_ns);
         break;
     case NADIR_RWBUS_HK:
-        rx_hk(m, w, &msg.u.hk, now_ns);
+        rx_hk(m, w, i, &msg.u.hk, now_ns);
         break;
     default: /* EMCY */
         w->c.emcys++;
@@ -485,7 +772,7 @@ int nadir_rw_master_command(nadir_rw_master_t *m, const nadir_wheel_cmd_t *cmd,
     }
     for (i = 0; i < cmd->n; i++) {
         nadir_rw_wheel_t *w = &m->w[i];
-        if (w->st.state != NADIR_WHEEL_STATE_OP) {
+        if (shown(w) != NADIR_WHEEL_STATE_OP) {
             w->c.cmds_skipped++;
             continue;
         }
@@ -499,6 +786,8 @@ int nadir_rw_master_command(nadir_rw_master_t *m, const nadir_wheel_cmd_t *cmd,
         w->c.cmds_sent++;
         w->seq_sent = cmd->seq;
         w->have_seq = 1;
+        w->booted = 0;
+        ring_push(w, msg[i].u.cmd.seq, msg[i].u.cmd.mode);
     }
     if (m->cfg.use_sync) {
         nadir_rwbus_msg_t s;
@@ -555,19 +844,29 @@ void nadir_rw_master_tick(nadir_rw_master_t *m, uint64_t now_ns)
             w->nmt_pending = 0;
             w->t_nmt_ns = now_ns; /* first retry one retry_ns from now */
             set_state(m, w, i, NADIR_WHEEL_STATE_FAILED, now_ns);
+            distrust(m, w, i, now_ns); /* back only through the procedure */
+            w->reset_soon = 0;
         }
-        if (w->silent) {
+        if ((w->silent || w->untrusted) && w->phase != 2) {
             /* try to bring it back: reset its communication (CiA 301
-             * §7.2.8.3.1), which makes a live node send a boot-up.  Not at
-             * once: a reset stops the motor of a wheel that may only have
-             * lost its transmitter; the flight software sees FAILED first */
-            if (now_ns - w->t_nmt_ns >= m->cfg.retry_ns) {
+             * §7.2.8.3.1), which makes a live node send a boot-up.  A
+             * silent wheel not at once: a reset stops the motor of a wheel
+             * that may only have lost its transmitter; the flight software
+             * sees FAILED first.  A wheel that is heard but not trusted:
+             * as soon as a heartbeat period has passed since the last NMT
+             * to it (a flood of lies resets it at most that often) */
+            if (now_ns - w->t_nmt_ns >= m->cfg.retry_ns ||
+                (w->reset_soon && !w->silent &&
+                 now_ns - w->t_nmt_ns >= m->cfg.heartbeat_period_ns)) {
                 w->t_nmt_ns = now_ns;
                 w->t_reset_ns = now_ns;
+                w->reset_soon = 0;
+                w->phase = 1;
+                w->c.resets++;
                 (void)send_nmt(m, (unsigned)i + 1u,
                                NADIR_RWBUS_NMT_RESET_COMM, now_ns);
             }
-        } else if (w->nmt_pending && w->want_op &&
+        } else if (!w->silent && w->nmt_pending && w->want_op &&
                    (w->t_nmt_ns == 0 ||
                     now_ns - w->t_nmt_ns >= m->cfg.heartbeat_period_ns)) {
             w->t_nmt_ns = now_ns;
@@ -596,6 +895,7 @@ int nadir_rw_master_status(const nadir_rw_master_t *m, uint64_t now_ns,
     }
     for (i = 0; i < n; i++) {
         st[i] = m->w[i].st;
+        st[i].state = shown(&m->w[i]);
         st[i].faults = reported(m, &m->w[i], now_ns);
     }
     return 0;
@@ -621,9 +921,20 @@ int nadir_rw_master_nmt(nadir_rw_master_t *m, unsigned node, unsigned cs,
         } else if (cs == NADIR_RWBUS_NMT_STOP || cs == NADIR_RWBUS_NMT_PREOP) {
             w->want_op = 0;
             w->nmt_pending = 0;
+            /* its statuses stop now: not a silence (its heartbeat confirms,
+             * a status that still comes means OP) */
+            if (w->st.state == NADIR_WHEEL_STATE_OP) {
+                set_state(m, w, i, cs == NADIR_RWBUS_NMT_STOP
+                                       ? NADIR_WHEEL_STATE_STOPPED
+                                       : NADIR_WHEEL_STATE_PREOP, now_ns);
+            }
         } else {
             w->want_op = 1;
             w->t_reset_ns = now_ns;
+            if (w->untrusted) {
+                w->phase = 1; /* its boot-up answers this reset */
+                w->reset_soon = 0;
+            }
         }
     }
     return send_nmt(m, node, cs, now_ns);

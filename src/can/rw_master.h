@@ -20,6 +20,18 @@
  *             and an NMT reset-communication every cfg.retry_ns until it
  *             answers; a boot-up the master did not ask for sets
  *             NADIR_WHEEL_FAULT_REBOOT and the wheel is started again.
+ * Plausibility: every status and housekeeping frame is checked against the
+ * wheel's data sheet (nadir_rw_sheet_t) and against what the master sent
+ * (mode and sequence echo); another master's frames (command, NMT, SYNC
+ * identifiers this master did not send) are counted.  A wheel that reports
+ * what cannot be true, or that another master commands, is FAILED and
+ * NADIR_WHEEL_FAULT_UNTRUSTED (commands skipped, its values not updated)
+ * until the recovery procedure: the master sends an NMT
+ * reset-communication, sees the boot-up that answers it, starts the wheel
+ * and then needs cfg.recover_statuses plausible statuses and
+ * cfg.recover_heartbeats operational heartbeats with no new fault.  A
+ * boot-up or heartbeat alone (another node taking the id) never clears it.
+ * A silent wheel goes through the same procedure when it is heard again.
  * Bus-off (reported by the transport) stops all sending until the
  * controller reports its restart, or frames arrive more than a heartbeat
  * period after the bus-off.
@@ -41,6 +53,23 @@ extern "C" {
  *  Must not block. */
 typedef int (*nadir_can_tx_fn)(void *ctx, const nadir_can_frame_t *f);
 
+/** One wheel's data sheet, for the plausibility checks (defaults: the
+ *  wheel of sim/rw_emu, rw_node_default_cfg). */
+typedef struct {
+    double max_speed_rad_s;   /**< speed limit (600) */
+    double max_torque_N_m;    /**< motor torque limit (5e-3) */
+    double inertia_kg_m2;     /**< rotor inertia J (1e-4) */
+    double max_current_A;     /**< drive's hardware current limit (1.0) */
+    double min_bus_V;         /**< lowest bus voltage the electronics run on (10) */
+    double max_bus_V;         /**< highest bus voltage (45) */
+    double min_temp_C;        /**< temperature sensor range, low end (-60) */
+    double max_temp_C;        /**< temperature sensor range, high end (150) */
+} nadir_rw_sheet_t;
+
+/** Commands remembered per wheel for the echo and mode checks: an echo
+ *  older than this many commands counts as never sent. */
+#define NADIR_RW_ECHO_RING 32u
+
 /** Supervision settings (nadir_rw_master_default_cfg gives the defaults
  *  of docs/rwbus.md). */
 typedef struct {
@@ -56,6 +85,18 @@ typedef struct {
     double max_temp_C;            /**< housekeeping temperature limit (80) */
     double max_speed_rad_s;       /**< reported speed limit, 0 = unchecked */
     int use_sync;                 /**< send SYNC after each command (0) */
+    /* plausibility */
+    nadir_rw_sheet_t sheet[NADIR_MAX_WHEELS]; /**< wheel i+1's data sheet */
+    double overspeed_margin;      /**< OVERSPEED above max speed (1 + this)
+                                       (0.05) */
+    double speed_margin;          /**< IMPL_SPEED above max speed (1 + this)
+                                       (0.25) */
+    double accel_margin;          /**< IMPL_ACCEL when |dOmega| > this *
+                                       max_torque / J * (dt + jitter) (2) */
+    uint64_t jitter_ns;           /**< receive-time jitter allowed between
+                                       two statuses (50 ms) */
+    uint32_t recover_statuses;    /**< plausible statuses to recover (10) */
+    uint32_t recover_heartbeats;  /**< operational heartbeats to recover (2) */
 } nadir_rw_master_cfg_t;
 
 /** Bus conditions reported by the transport (nadir_rw_master_bus). */
@@ -74,6 +115,10 @@ typedef struct {
 #define NADIR_RW_EV_CLEAR  3u  /**< faults = bits no longer reported */
 #define NADIR_RW_EV_EMCY   4u  /**< code = EMCY code, faults = wheel bits */
 #define NADIR_RW_EV_BUS    5u  /**< node 0, code = NADIR_RW_BUS_* seen */
+#define NADIR_RW_EV_FOREIGN 6u /**< node addressed (0 all), code = CAN id of
+                                    another master's frame (at most one per
+                                    fault hold time) */
+#define NADIR_RW_EV_IMPLAUSIBLE 7u /**< code = CAN id, faults = IMPL bits */
 
 /** One event, for the flight software's event log. */
 typedef struct {
@@ -87,8 +132,15 @@ typedef struct {
 /** Events kept between two drains (older ones are dropped and counted). */
 #define NADIR_RW_EVENTS 64u
 
-/** Fault bits of wheel_if.h handled here (0x0001 .. 0x0200). */
-#define NADIR_RW_N_FAULT_BITS 10u
+/** Fault bits of wheel_if.h handled here (0x0001 .. 0x40000). */
+#define NADIR_RW_N_FAULT_BITS 19u
+
+/** The bits that make a wheel FAILED and UNTRUSTED. */
+#define NADIR_RW_FAULTS_IMPLAUSIBLE \
+    (NADIR_WHEEL_FAULT_IMPL_SPEED | NADIR_WHEEL_FAULT_IMPL_ACCEL | \
+     NADIR_WHEEL_FAULT_IMPL_CURRENT | NADIR_WHEEL_FAULT_IMPL_VOLTAGE | \
+     NADIR_WHEEL_FAULT_IMPL_TEMP | NADIR_WHEEL_FAULT_MODE | \
+     NADIR_WHEEL_FAULT_ECHO)
 
 /** Counters of one wheel. */
 typedef struct {
@@ -100,6 +152,10 @@ typedef struct {
     uint32_t babbles;      /**< windows in which it babbled */
     uint32_t cmds_sent;
     uint32_t cmds_skipped; /**< commands not sent: wheel not operational */
+    uint32_t implausible;  /**< frames refused by a plausibility check */
+    uint32_t foreign;      /**< another master's frames addressing it */
+    uint32_t recoveries;   /**< recovery procedures completed */
+    uint32_t resets;       /**< NMT resets sent to recover it */
 } nadir_rw_wheel_counters_t;
 
 /** One wheel as the master tracks it (treat as private). */
@@ -122,6 +178,21 @@ typedef struct {
     uint8_t want_op;              /**< start it when it is pre-operational */
     uint8_t silent;
     uint8_t nmt_pending;          /**< NMT start owed (sent when due) */
+    /* plausibility and recovery */
+    nadir_rw_sheet_t sheet;
+    double spd_ref;               /**< last plausible speed, rad/s */
+    uint64_t t_spd_ns;            /**< its time; 0 = none */
+    uint8_t ring_seq[NADIR_RW_ECHO_RING];  /**< commands sent: seq byte */
+    uint8_t ring_mode[NADIR_RW_ECHO_RING]; /**< ... and mode */
+    uint8_t ring_n;               /**< entries used */
+    uint8_t ring_head;            /**< next entry to write */
+    uint8_t booted;               /**< boot-up seen, no command since */
+    uint8_t untrusted;            /**< FAILED until the recovery procedure */
+    uint8_t phase;                /**< recovery: 0 reset owed, 1 reset sent,
+                                       2 boot-up seen, counting */
+    uint8_t reset_soon;           /**< send the recovery reset when allowed */
+    uint32_t good_statuses;       /**< recovery: plausible statuses */
+    uint32_t good_hbs;            /**< recovery: operational heartbeats */
 } nadir_rw_wheel_t;
 
 /** Master counters. */
@@ -130,8 +201,13 @@ typedef struct {
     uint32_t tx_errors;           /**< tx function returned < 0 */
     int last_tx_error;            /**< its last value */
     uint32_t rx_frames;           /**< frames given to nadir_rw_master_rx */
-    uint32_t foreign;             /**< valid frames only a master sends
-                                       (another master on the bus?) */
+    uint32_t foreign;             /**< frames with a master's identifier
+                                       (command, NMT, SYNC) that this master
+                                       did not send: another master */
+    uint32_t foreign_cmd;         /**< ... of them commands */
+    uint32_t foreign_nmt;         /**< ... NMT */
+    uint32_t foreign_sync;        /**< ... SYNC */
+    uint32_t implausible;         /**< frames refused by plausibility */
     uint32_t unconfigured;        /**< valid frames from node ids > n */
     uint32_t bus_events;          /**< nadir_rw_master_bus calls */
     uint32_t events_lost;
@@ -154,6 +230,8 @@ typedef struct {
     uint8_t bus_fault_seen;
     uint8_t bus_off;
     uint8_t sync_counter;
+    uint64_t t_foreign_ev_ns;     /**< last NADIR_RW_EV_FOREIGN */
+    uint8_t foreign_ev_seen;
     uint32_t ev_head;             /**< index of the oldest event */
     uint32_t ev_count;
     nadir_rw_event_t ev[NADIR_RW_EVENTS];
@@ -164,7 +242,10 @@ typedef struct {
  *
  * Returned: cfg  status 10 ms, heartbeat 100 ms, 3 silent periods, retry
  *                1 s, fault hold 1 s, babbling above 60 frames in 100 ms,
- *                temperature limit 80 degC, speed unchecked, no SYNC.
+ *                temperature limit 80 degC, speed unchecked, no SYNC;
+ *                every sheet[] the emulated wheel's (nadir_rw_sheet_t),
+ *                margins 0.05 / 0.25 / 2, jitter 50 ms, recovery after 10
+ *                statuses and 2 heartbeats.
  */
 void nadir_rw_master_default_cfg(nadir_rw_master_cfg_t *cfg);
 
@@ -178,7 +259,12 @@ void nadir_rw_master_default_cfg(nadir_rw_master_cfg_t *cfg);
  * Returned: m (every field set)
  * Returns: NADIR_OK; NADIR_EINVAL (NULL m or tx, zero periods or silent
  *          periods, non-finite or non-positive temperature limit, negative
- *          speed limit); NADIR_ELIMIT (n = 0 or n > NADIR_MAX_WHEELS).
+ *          speed limit, a sheet of wheels 1..n with a non-finite value, a
+ *          non-positive speed, torque, inertia or current, an empty voltage
+ *          or temperature range, negative or non-finite margins, an
+ *          accel_margin below 1, a jitter above 1 s, recover_statuses or
+ *          recover_heartbeats 0 or above 1000); NADIR_ELIMIT (n = 0 or
+ *          n > NADIR_MAX_WHEELS).  m is unchanged on any refusal.
  * Notes:   Sends nothing: wheels already operational are adopted from their
  *          heartbeat; wheels that boot later announce themselves.
  */

@@ -47,6 +47,18 @@ typedef enum {
 #define NADIR_WHEEL_FAULT_CMD_TIMEOUT UINT32_C(0x0080) /**< wheel coasted: no command in time */
 #define NADIR_WHEEL_FAULT_BAD_FRAMES UINT32_C(0x0100) /**< malformed frames from this node */
 #define NADIR_WHEEL_FAULT_EMCY       UINT32_C(0x0200) /**< an emergency message was received */
+/* Plausibility (the master's own checks against the wheel's data sheet,
+ * src/can/rw_master.h): a wheel that reports what cannot be true is FAILED
+ * (not trusted for momentum) until it passes the recovery procedure. */
+#define NADIR_WHEEL_FAULT_IMPL_SPEED   UINT32_C(0x0400) /**< speed beyond its limit with margin */
+#define NADIR_WHEEL_FAULT_IMPL_ACCEL   UINT32_C(0x0800) /**< speed change faster than max torque / J */
+#define NADIR_WHEEL_FAULT_IMPL_CURRENT UINT32_C(0x1000) /**< current beyond the drive's limit */
+#define NADIR_WHEEL_FAULT_IMPL_VOLTAGE UINT32_C(0x2000) /**< bus voltage outside its range */
+#define NADIR_WHEEL_FAULT_IMPL_TEMP    UINT32_C(0x4000) /**< temperature outside the sensor's range */
+#define NADIR_WHEEL_FAULT_MODE         UINT32_C(0x8000) /**< a mode that was never commanded */
+#define NADIR_WHEEL_FAULT_ECHO         UINT32_C(0x10000) /**< echo of a command never sent */
+#define NADIR_WHEEL_FAULT_FOREIGN      UINT32_C(0x20000) /**< another master's frames for it */
+#define NADIR_WHEEL_FAULT_UNTRUSTED    UINT32_C(0x40000) /**< failed, recovery procedure pending */
 
 /** One wheel's setpoint. */
 typedef struct {
