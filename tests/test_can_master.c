@@ -723,6 +723,555 @@ static void test_errors(void)
     CHECK_EQ_INT(nadir_rw_master_map_emcy(0x1000), 0);
 }
 
+/* ---- plausibility: a master fed frames by hand ---------------------------- */
+
+static nadir_rw_master_t pm;
+static unsigned pm_tx, pm_resets;
+
+static int pm_txf(void *ctx, const nadir_can_frame_t *f)
+{
+    (void)ctx;
+    pm_tx++;
+    if (f->id == NADIR_RWBUS_ID_NMT && f->data[0] == NADIR_RWBUS_NMT_RESET_COMM) {
+        pm_resets++;
+    }
+    return 0;
+}
+
+static void feed(const nadir_rwbus_msg_t *msg, uint64_t t)
+{
+    nadir_can_frame_t f;
+    CHECK_EQ_INT(nadir_rwbus_encode(msg, &f), NADIR_OK);
+    nadir_rw_master_rx(&pm, &f, t);
+}
+
+static void feed_hb(uint8_t node, uint8_t state, uint64_t t)
+{
+    nadir_rwbus_msg_t m;
+    m.kind = NADIR_RWBUS_HEARTBEAT; m.node = node; m.u.hb.state = state;
+    feed(&m, t);
+}
+
+static void feed_status(uint8_t node, double speed, double current, uint8_t echo,
+                        uint8_t mode, uint64_t t)
+{
+    nadir_rwbus_msg_t m;
+    m.kind = NADIR_RWBUS_STATUS; m.node = node;
+    m.u.status.speed_rad_s = speed; m.u.status.current_A = current;
+    m.u.status.echo_seq = echo; m.u.status.mode = mode; m.u.status.faults = 0;
+    feed(&m, t);
+}
+
+static void feed_hk(uint8_t node, double temp, double volt, uint64_t t)
+{
+    nadir_rwbus_msg_t m;
+    m.kind = NADIR_RWBUS_HK; m.node = node;
+    m.u.hk.temp_C = temp; m.u.hk.bus_V = volt; m.u.hk.torque_N_m = 0.0;
+    m.u.hk.tx_errors = m.u.hk.rx_errors = 0;
+    feed(&m, t);
+}
+
+/* a fresh master with wheel 1 adopted at speed0 (IDLE, echo 0) at t */
+static void pm_setup(const nadir_rw_master_cfg_t *cfg, double speed0, uint64_t t)
+{
+    pm_tx = pm_resets = 0;
+    CHECK_EQ_INT(nadir_rw_master_init(&pm, cfg, 2, pm_txf, NULL, t), NADIR_OK);
+    feed_hb(1, NADIR_RWBUS_HB_OP, t);
+    feed_status(1, speed0, 0.0, 0, NADIR_RWBUS_MODE_IDLE, t);
+    CHECK_EQ_INT(pm.w[0].c.implausible, 0);
+    CHECK_EQ_INT(pm.w[0].st.state, NADIR_WHEEL_STATE_OP);
+}
+
+/* one status; returns 1 if refused (counted, values untouched), 0 if taken;
+ * -1 if neither cleanly */
+static int status_refused(double speed, double current, uint8_t echo,
+                          uint8_t mode, uint64_t t, uint32_t *bits)
+{
+    nadir_wheel_status_t before = pm.w[0].st;
+    uint32_t n0 = pm.w[0].c.implausible;
+    nadir_rw_event_t ev[NADIR_RW_EVENTS];
+    size_t n, k;
+    (void)nadir_rw_master_events(&pm, ev, NADIR_RW_EVENTS);
+    feed_status(1, speed, current, echo, mode, t);
+    *bits = 0;
+    n = nadir_rw_master_events(&pm, ev, NADIR_RW_EVENTS);
+    for (k = 0; k < n; k++) {
+        if (ev[k].kind == NADIR_RW_EV_IMPLAUSIBLE && ev[k].node == 1) {
+            *bits |= ev[k].faults;
+        }
+    }
+    if (pm.w[0].c.implausible == n0 + 1u) {
+        return memcmp(&before, &pm.w[0].st, sizeof before) == 0 && *bits != 0 ? 1 : -1;
+    }
+    return pm.w[0].c.implausible == n0 && *bits == 0 &&
+           fabs(pm.w[0].st.speed_rad_s - speed) <= 0.5e-4 ? 0 : -1;
+}
+
+static int hk_refused(double temp, double volt, uint64_t t, uint32_t *bits)
+{
+    nadir_wheel_status_t before = pm.w[0].st;
+    uint32_t n0 = pm.w[0].c.implausible;
+    nadir_rw_event_t ev[NADIR_RW_EVENTS];
+    size_t n, k;
+    (void)nadir_rw_master_events(&pm, ev, NADIR_RW_EVENTS);
+    feed_hk(1, temp, volt, t);
+    *bits = 0;
+    n = nadir_rw_master_events(&pm, ev, NADIR_RW_EVENTS);
+    for (k = 0; k < n; k++) {
+        if (ev[k].kind == NADIR_RW_EV_IMPLAUSIBLE && ev[k].node == 1) {
+            *bits |= ev[k].faults;
+        }
+    }
+    if (pm.w[0].c.implausible == n0 + 1u) {
+        return memcmp(&before, &pm.w[0].st, sizeof before) == 0 && *bits != 0 ? 1 : -1;
+    }
+    return pm.w[0].c.implausible == n0 && *bits == 0 &&
+           fabs(pm.w[0].st.bus_V - volt) < 1e-3 ? 0 : -1;
+}
+
+static void test_plausible_speed(void)
+{
+    nadir_rw_master_cfg_t cfg;
+    uint64_t t = 1000 * MS;
+    unsigned wrong = 0, refused = 0, taken = 0, k;
+    uint32_t bits;
+    /* speed limit alone: a rotor that could reach anything in no time */
+    nadir_rw_master_default_cfg(&cfg);
+    cfg.sheet[0].max_torque_N_m = 1e3;
+    cfg.sheet[0].inertia_kg_m2 = 1e-4;
+    for (k = 0; k <= 400; k++) {
+        /* -800 .. 800 in 4 rad/s steps, and each side of the 750 bound */
+        double v = -800.0 + 4.0 * k;
+        double probe[3];
+        unsigned j;
+        probe[0] = v;
+        probe[1] = (k & 1u ? -1.0 : 1.0) * (750.0 + 1e-4 * (double)(k % 5u + 1u));
+        probe[2] = (k & 1u ? -1.0 : 1.0) * (750.0 - 1e-4 * (double)(k % 5u));
+        for (j = 0; j < 3; j++) {
+            int want = fabs(probe[j]) > 750.0, got;
+            pm_setup(&cfg, 0.0, t);
+            got = status_refused(probe[j], 0.0, 0, NADIR_RWBUS_MODE_IDLE, t + 10 * MS,
+                                 &bits);
+            if (got != want || (want && bits != NADIR_WHEEL_FAULT_IMPL_SPEED) ||
+                (want && pm.w[0].untrusted != 1)) {
+                wrong++;
+            }
+            if (got == 1) refused++; else if (got == 0) taken++;
+        }
+    }
+    printf("speed limit (600 rad/s, +25 %%): %u refused, %u taken, %u wrong\n",
+           refused, taken, wrong);
+    CHECK_EQ_INT(wrong, 0);
+    CHECK(refused > 100 && taken > 100);
+
+    /* the rate: |dOmega| <= 2 * tau_max / J * (dt + 50 ms) + 2e-4 */
+    nadir_rw_master_default_cfg(&cfg);     /* 5 mN m, 1e-4 kg m^2: 50 rad/s^2 */
+    wrong = refused = taken = 0;
+    {
+        static const double dts[] = {0.0, 1e-3, 1e-2, 0.1, 1.0};
+        unsigned d, sgn, side;
+        for (d = 0; d < sizeof dts / sizeof dts[0]; d++) {
+            for (sgn = 0; sgn < 2; sgn++) {
+                for (side = 0; side < 2; side++) {
+                    double lim = 2.0 * 50.0 * (dts[d] + 0.05) + 2e-4;
+                    double dv = (side ? 1.0 + 1e-3 : 1.0 - 1e-3) * lim;
+                    double v = 100.0 + (sgn ? -dv : dv);
+                    int got;
+                    pm_setup(&cfg, 100.0, t);
+                    got = status_refused(v, 0.0, 0, NADIR_RWBUS_MODE_IDLE,
+                                         t + (uint64_t)(dts[d] * 1e9), &bits);
+                    if (got != (int)side ||
+                        (side && bits != NADIR_WHEEL_FAULT_IMPL_ACCEL)) {
+                        printf("  rate: dt %.3f dv %.4f: got %d bits 0x%x\n",
+                               dts[d], dv, got, (unsigned)bits);
+                        wrong++;
+                    }
+                    if (got == 1) refused++; else if (got == 0) taken++;
+                }
+            }
+        }
+    }
+    printf("speed rate (2 x 50 rad/s^2 x (dt + 50 ms)): %u refused, %u taken, %u wrong\n",
+           refused, taken, wrong);
+    CHECK_EQ_INT(wrong, 0);
+    CHECK_EQ_INT(refused, 10);
+    CHECK_EQ_INT(taken, 10);
+
+    /* the reported case: a 628 rad/s wheel (1.5e-5 kg m^2, 2 mN m) at
+     * 100 rad/s, then +800 and -800 rad/s 1 ms apart */
+    nadir_rw_master_default_cfg(&cfg);
+    cfg.sheet[0].max_speed_rad_s = 628.0;
+    cfg.sheet[0].inertia_kg_m2 = 1.5e-5;
+    cfg.sheet[0].max_torque_N_m = 2e-3;
+    pm_setup(&cfg, 100.0, t);
+    CHECK_EQ_INT(status_refused(800.0, 0.0, 0, 0, t + 10 * MS, &bits), 1);
+    CHECK_EQ_INT(bits, NADIR_WHEEL_FAULT_IMPL_SPEED | NADIR_WHEEL_FAULT_IMPL_ACCEL);
+    CHECK_EQ_INT(status_refused(-800.0, 0.0, 0, 0, t + 11 * MS, &bits), 1);
+    CHECK_EQ_INT(bits, NADIR_WHEEL_FAULT_IMPL_SPEED | NADIR_WHEEL_FAULT_IMPL_ACCEL);
+    /* a rate alone, within the speed limit: 100 -> 120 rad/s in 10 ms
+     * (a real one gains at most 2 x 133 x 0.06 = 16 rad/s) */
+    CHECK_EQ_INT(status_refused(120.0, 0.0, 0, 0, t + 12 * MS, &bits), 1);
+    CHECK_EQ_INT(bits, NADIR_WHEEL_FAULT_IMPL_ACCEL);
+    CHECK_EQ_INT(status_refused(110.0, 0.0, 0, 0, t + 13 * MS, &bits), 0);
+    CHECK_NEAR(pm.w[0].st.speed_rad_s, 110.0, 1e-4);
+    {
+        nadir_wheel_status_t st[2];
+        CHECK_EQ_INT(nadir_rw_master_status(&pm, t + 13 * MS, st, 2), 0);
+        CHECK_EQ_INT(st[0].state, NADIR_WHEEL_STATE_FAILED);
+        CHECK((st[0].faults & (NADIR_WHEEL_FAULT_IMPL_SPEED | NADIR_WHEEL_FAULT_IMPL_ACCEL |
+                               NADIR_WHEEL_FAULT_UNTRUSTED)) ==
+              (NADIR_WHEEL_FAULT_IMPL_SPEED | NADIR_WHEEL_FAULT_IMPL_ACCEL |
+               NADIR_WHEEL_FAULT_UNTRUSTED));
+        CHECK_EQ_INT(st[1].faults, 0);
+    }
+    /* no command goes to a wheel that is not trusted */
+    {
+        nadir_wheel_cmd_t c = cmd_all(1, NADIR_WHEEL_MODE_SPEED, 10.0, 1, 0.5);
+        unsigned tx0 = pm_tx;
+        CHECK_EQ_INT(nadir_rw_master_command(&pm, &c, t + 14 * MS), 0);
+        CHECK_EQ_INT(pm_tx, tx0);
+        CHECK_EQ_INT(pm.w[0].c.cmds_skipped, 1);
+    }
+}
+
+static void test_plausible_current_hk(void)
+{
+    nadir_rw_master_cfg_t cfg;
+    uint64_t t = 1000 * MS;
+    unsigned wrong = 0, refused = 0, taken = 0, k;
+    uint32_t bits;
+    nadir_rw_master_default_cfg(&cfg);   /* 1 A, 10..45 V, -60..150 degC */
+    for (k = 0; k <= 200; k++) {
+        /* -20 .. 20 A in 0.2 A steps, and each side of +-1 A */
+        double probe[3];
+        unsigned j;
+        probe[0] = -20.0 + 0.2 * k;
+        probe[1] = (k & 1u ? -1.0 : 1.0) * (1.0 + 0.001 * (double)(k % 7u + 1u));
+        probe[2] = (k & 1u ? -1.0 : 1.0) * (1.0 - 0.001 * (double)(k % 7u));
+        for (j = 0; j < 3; j++) {
+            int want = fabs(probe[j]) > 1.0 + 1e-9, got;
+            pm_setup(&cfg, 0.0, t);
+            got = status_refused(0.0, probe[j], 0, 0, t + 10 * MS, &bits);
+            if (got != want || (want && bits != NADIR_WHEEL_FAULT_IMPL_CURRENT)) {
+                wrong++;
+            }
+            if (got == 1) refused++; else if (got == 0) taken++;
+        }
+    }
+    printf("current (1 A): %u refused, %u taken, %u wrong\n", refused, taken, wrong);
+    CHECK_EQ_INT(wrong, 0);
+    CHECK(refused > 100 && taken > 100);
+    /* bus voltage: 0 .. 60 V (the field's range) in 0.25 V steps and the
+     * bounds; temperature -100 .. 200 degC in 1.5 degC steps and the bounds */
+    wrong = refused = taken = 0;
+    for (k = 0; k <= 240; k++) {
+        double probe[5];
+        unsigned j;
+        probe[0] = 0.25 * k;
+        probe[1] = 10.0 - 0.001 * (double)(k % 9u + 1u);
+        probe[2] = 10.0 + 0.001 * (double)(k % 9u);
+        probe[3] = 45.0 + 0.001 * (double)(k % 9u + 1u);
+        probe[4] = 45.0 - 0.001 * (double)(k % 9u);
+        for (j = 0; j < 5; j++) {
+            int want = probe[j] < 10.0 || probe[j] > 45.0, got;
+            pm_setup(&cfg, 0.0, t);
+            got = hk_refused(20.0, probe[j], t + 10 * MS, &bits);
+            if (got != want || (want && bits != NADIR_WHEEL_FAULT_IMPL_VOLTAGE)) {
+                wrong++;
+            }
+            if (got == 1) refused++; else if (got == 0) taken++;
+        }
+    }
+    for (k = 0; k <= 200; k++) {
+        double probe[5];
+        unsigned j;
+        probe[0] = -100.0 + 1.5 * k;
+        probe[1] = -60.0 - 0.01 * (double)(k % 9u + 1u);
+        probe[2] = -60.0 + 0.01 * (double)(k % 9u);
+        probe[3] = 150.0 + 0.01 * (double)(k % 9u + 1u);
+        probe[4] = 150.0 - 0.01 * (double)(k % 9u);
+        for (j = 0; j < 5; j++) {
+            int want = probe[j] < -60.0 || probe[j] > 150.0, got;
+            pm_setup(&cfg, 0.0, t);
+            got = hk_refused(probe[j], 28.0, t + 10 * MS, &bits);
+            if (got != want || (want && bits != NADIR_WHEEL_FAULT_IMPL_TEMP)) {
+                wrong++;
+            }
+            if (got == 1) refused++; else if (got == 0) taken++;
+        }
+    }
+    printf("bus voltage (10..45 V) and temperature (-60..150 degC): %u refused, "
+           "%u taken, %u wrong\n", refused, taken, wrong);
+    CHECK_EQ_INT(wrong, 0);
+    CHECK(refused > 400 && taken > 400);
+    /* 0 V and 20 A, the reported cases */
+    pm_setup(&cfg, 0.0, t);
+    CHECK_EQ_INT(hk_refused(20.0, 0.0, t + 10 * MS, &bits), 1);
+    CHECK_EQ_INT(status_refused(0.0, 20.0, 0, 0, t + 20 * MS, &bits), 1);
+    CHECK_EQ_INT(bits, NADIR_WHEEL_FAULT_IMPL_CURRENT);
+}
+
+/* what the master sent decides which echoes and modes are possible */
+static void test_plausible_mode_echo(void)
+{
+    nadir_rw_master_cfg_t cfg;
+    uint64_t t = 1000 * MS;
+    unsigned wrong = 0, refused = 0, taken = 0, e, cm, rm;
+    uint32_t bits;
+    nadir_rw_master_default_cfg(&cfg);
+    /* modes: after a command of mode cm, a status echoing it in mode rm is
+     * possible only for rm = cm or IDLE */
+    for (cm = 0; cm < 4; cm++) {
+        for (rm = 0; rm < 4; rm++) {
+            nadir_wheel_cmd_t c = cmd_all(1, (nadir_wheel_mode_t)cm,
+                                          cm == 1 ? 10.0 : cm == 2 ? 1e-3 : 0.0, 7, 0.5);
+            int want = !(rm == cm || rm == 0), got;
+            pm_setup(&cfg, 0.0, t);
+            CHECK_EQ_INT(nadir_rw_master_command(&pm, &c, t + MS), 0);
+            got = status_refused(0.0, 0.0, 7, (uint8_t)rm, t + 2 * MS, &bits);
+            if (got != want || (want && bits != NADIR_WHEEL_FAULT_MODE)) {
+                wrong++;
+            }
+            if (got == 1) refused++; else if (got == 0) taken++;
+        }
+    }
+    printf("mode echo (4 commanded x 4 reported): %u refused, %u taken, %u wrong\n",
+           refused, taken, wrong);
+    CHECK_EQ_INT(wrong, 0);
+    CHECK_EQ_INT(refused, 9);
+    /* echoes: 40 commands sent (seq 1..40), the last 32 remembered: every
+     * 8-bit echo, possible only for 9..40 (and the adopted 0 has left) */
+    wrong = refused = taken = 0;
+    pm_setup(&cfg, 0.0, t);
+    {
+        nadir_wheel_cmd_t c = cmd_all(1, NADIR_WHEEL_MODE_TORQUE, 1e-3, 0, 0.5);
+        unsigned k;
+        for (k = 1; k <= 40; k++) {
+            c.seq = k;
+            CHECK_EQ_INT(nadir_rw_master_command(&pm, &c, t + k * MS), 0);
+        }
+    }
+    for (e = 0; e < 256; e++) {
+        int want = !(e >= 9 && e <= 40), got;
+        got = status_refused(0.0, 0.0, (uint8_t)e, NADIR_RWBUS_MODE_TORQUE,
+                             t + (100 + e) * MS, &bits);
+        if (got != want || (want && bits != NADIR_WHEEL_FAULT_ECHO)) {
+            wrong++;
+        }
+        if (got == 1) refused++; else if (got == 0) taken++;
+    }
+    printf("sequence echo (every 8-bit value, 32 commands remembered): %u refused, "
+           "%u taken, %u wrong\n", refused, taken, wrong);
+    CHECK_EQ_INT(wrong, 0);
+    CHECK_EQ_INT(taken, 32);
+    /* a wheel that booted under our eyes applies no command until sent one */
+    pm_setup(&cfg, 0.0, t);
+    feed_hb(1, NADIR_RWBUS_HB_BOOTUP, t + MS);
+    CHECK_EQ_INT(status_refused(0.0, 0.0, 0, NADIR_RWBUS_MODE_BRAKE, t + 2 * MS, &bits), 1);
+    CHECK_EQ_INT(bits, NADIR_WHEEL_FAULT_MODE);
+    /* an adopted wheel: its echo and mode are the origin; the next echo it
+     * gives must be of something sent */
+    pm_tx = 0;
+    CHECK_EQ_INT(nadir_rw_master_init(&pm, &cfg, 2, pm_txf, NULL, t), NADIR_OK);
+    feed_hb(1, NADIR_RWBUS_HB_OP, t);
+    CHECK_EQ_INT(status_refused(50.0, 0.1, 77, NADIR_RWBUS_MODE_SPEED, t, &bits), 0);
+    CHECK_EQ_INT(status_refused(50.0, 0.1, 77, NADIR_RWBUS_MODE_SPEED, t + 10 * MS, &bits), 0);
+    CHECK_EQ_INT(status_refused(50.0, 0.1, 78, NADIR_RWBUS_MODE_SPEED, t + 20 * MS, &bits), 1);
+    CHECK_EQ_INT(bits, NADIR_WHEEL_FAULT_ECHO);
+}
+
+/* another master on the bus: its commands, NMT and SYNC */
+static void test_foreign_master(void)
+{
+    nadir_rw_master_cfg_t cfg;
+    nadir_rwbus_msg_t m;
+    nadir_can_frame_t f;
+    nadir_rw_event_t ev[NADIR_RW_EVENTS];
+    nadir_wheel_status_t st[2];
+    uint64_t t = 1000 * MS;
+    size_t n, k, nev = 0;
+    unsigned j;
+    nadir_rw_master_default_cfg(&cfg);
+    pm_setup(&cfg, 0.0, t);
+    feed_hb(2, NADIR_RWBUS_HB_PREOP, t);  /* heard, no status owed */
+    (void)nadir_rw_master_events(&pm, ev, NADIR_RW_EVENTS);
+    /* a flood of 3000: valid and malformed commands to wheel 1, NMT to
+     * wheel 2 and to all, SYNC with and without a counter */
+    for (j = 0; j < 3000; j++) {
+        switch (j % 6u) {
+        case 0:
+            m.kind = NADIR_RWBUS_CMD; m.node = 1; m.u.cmd.mode = NADIR_RWBUS_MODE_BRAKE;
+            m.u.cmd.seq = (uint8_t)j; m.u.cmd.setpoint = 0.0; m.u.cmd.timeout_s = 1.0;
+            CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), NADIR_OK);
+            break;
+        case 1:
+            memset(&f, 0, sizeof f); f.id = 0x201; f.dlc = (uint8_t)(j % 8u); /* malformed */
+            break;
+        case 2:
+            m.kind = NADIR_RWBUS_NMT; m.node = 0; m.u.nmt.cs = NADIR_RWBUS_NMT_STOP;
+            m.u.nmt.target = 2;
+            CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), NADIR_OK);
+            break;
+        case 3:
+            memset(&f, 0, sizeof f); f.id = 0x000; f.dlc = 8; f.data[0] = 0xFF; /* malformed */
+            break;
+        case 4:
+            m.kind = NADIR_RWBUS_SYNC; m.node = 0; m.u.sync.has_counter = (uint8_t)(j & 1u);
+            m.u.sync.counter = 5;
+            CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), NADIR_OK);
+            break;
+        default:
+            memset(&f, 0, sizeof f); f.id = 0x209; f.dlc = 8; /* a node we lack */
+            break;
+        }
+        nadir_rw_master_rx(&pm, &f, t + j * 50000u); /* 20 000 frames/s */
+    }
+    printf("foreign master frames: %u counted (%u commands, %u NMT, %u SYNC), "
+           "wheel 1 %u, wheel 2 %u\n", pm.c.foreign, pm.c.foreign_cmd,
+           pm.c.foreign_nmt, pm.c.foreign_sync, pm.w[0].c.foreign, pm.w[1].c.foreign);
+    CHECK_EQ_INT(pm.c.foreign, 3000);
+    CHECK_EQ_INT(pm.c.foreign_cmd, 1500);
+    CHECK_EQ_INT(pm.c.foreign_nmt, 1000);
+    CHECK_EQ_INT(pm.c.foreign_sync, 500);
+    CHECK_EQ_INT(pm.w[0].c.foreign, 1000 + 500 + 500); /* cmd, NMT to all, SYNC */
+    CHECK_EQ_INT(pm.w[1].c.foreign, 500 + 500 + 500);
+    CHECK_EQ_INT(pm_tx, 0);            /* nothing answered */
+    n = nadir_rw_master_events(&pm, ev, NADIR_RW_EVENTS);
+    for (k = 0; k < n; k++) {
+        if (ev[k].kind == NADIR_RW_EV_FOREIGN) nev++;
+    }
+    CHECK_EQ_INT(nev, 1);              /* one per hold time (1 s) */
+    nadir_rw_master_tick(&pm, t + 151 * MS);
+    CHECK_EQ_INT(nadir_rw_master_status(&pm, t + 151 * MS, st, 2), 0);
+    CHECK_EQ_INT(st[0].state, NADIR_WHEEL_STATE_FAILED);   /* commanded by another */
+    CHECK(st[0].faults & NADIR_WHEEL_FAULT_FOREIGN);
+    CHECK(st[0].faults & NADIR_WHEEL_FAULT_UNTRUSTED);
+    CHECK(st[1].faults & NADIR_WHEEL_FAULT_FOREIGN);       /* NMT: seen, not failed */
+    CHECK_EQ_INT(st[1].faults & NADIR_WHEEL_FAULT_UNTRUSTED, 0);
+    CHECK_EQ_INT(pm.stats.rejected[NADIR_RWBUS_REJ_DLC] > 0, 1);
+}
+
+/* the recovery procedure, against emulated wheels, and spoofed node ids */
+static void test_recovery(void)
+{
+    nadir_wheel_cmd_t c;
+    nadir_rwbus_msg_t m;
+    nadir_can_frame_t f;
+    long t;
+    unsigned r0, k;
+    setup(4, NULL, 0);
+    run_ms(10);
+    c = cmd_all(4, NADIR_WHEEL_MODE_SPEED, 30.0, 1, 0.5);
+    drive(&c, 1500);
+    auto_cmd = &c;
+    /* a lie with wheel 2's id: 0 V */
+    m.kind = NADIR_RWBUS_HK; m.node = 2; m.u.hk.temp_C = 20.0; m.u.hk.bus_V = 0.0;
+    m.u.hk.torque_N_m = 0.0; m.u.hk.tx_errors = m.u.hk.rx_errors = 0;
+    CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), NADIR_OK);
+    r0 = bus.nmt_sent[NADIR_RWBUS_NMT_RESET_COMM];
+    push(&bus.to_master, &f);
+    t = until_fault(1, NADIR_WHEEL_FAULT_IMPL_VOLTAGE | NADIR_WHEEL_FAULT_UNTRUSTED, 100);
+    printf("0 V housekeeping on wheel 2: detected after %ld ms\n", t);
+    CHECK(t >= 0 && t <= 1);
+    CHECK_EQ_INT(status_of(1).state, NADIR_WHEEL_STATE_FAILED);
+    CHECK(status_of(1).bus_V > 27.0);        /* the lie was not taken */
+    /* the procedure: reset, boot-up, start, 10 statuses, 2 heartbeats */
+    t = until_state(1, NADIR_WHEEL_STATE_OP, 1000);
+    printf("  recovered through reset + boot-up + 10 statuses + 2 heartbeats "
+           "after %ld ms\n", t);
+    CHECK(t >= 100 && t <= 210);
+    CHECK_EQ_INT(bus.nmt_sent[NADIR_RWBUS_NMT_RESET_COMM], r0 + 1u);
+    CHECK_EQ_INT(bus.m.w[1].c.recoveries, 1);
+    CHECK_EQ_INT(status_of(1).faults & NADIR_WHEEL_FAULT_UNTRUSTED, 0);
+    CHECK_EQ_INT(status_of(1).faults & NADIR_WHEEL_FAULT_REBOOT, 0);
+    drive(&c, 3000);
+    CHECK_NEAR(status_of(1).speed_rad_s, 30.0, 0.1);  /* commanded again */
+    CHECK(until_clear(1, 0xFFFFFFFFu, 1300) >= 0);
+
+    /* a lie during the recovery starts it again */
+    push(&bus.to_master, &f);
+    run_ms(3);
+    CHECK_EQ_INT(bus.m.w[1].phase, 2);
+    push(&bus.to_master, &f);
+    run_ms(50);
+    CHECK_EQ_INT(status_of(1).state, NADIR_WHEEL_STATE_FAILED);
+    CHECK(until_state(1, NADIR_WHEEL_STATE_OP, 1000) >= 0);
+    CHECK_EQ_INT(bus.m.w[1].c.recoveries, 3 - 1);
+
+    /* a node taking the id of a failed (silent) wheel: boot-up and
+     * heartbeats alone never clear FAILED */
+    rw_node_inject(&bus.node[2], RW_INJ_SILENT, 1);
+    CHECK(until_fault(2, NADIR_WHEEL_FAULT_SILENT, 100) >= 0);
+    for (k = 0; k < 2000; k++) {
+        if (k % 100u == 0) {
+            m.kind = NADIR_RWBUS_HEARTBEAT; m.node = 3;
+            m.u.hb.state = k == 0 ? NADIR_RWBUS_HB_BOOTUP : NADIR_RWBUS_HB_OP;
+            CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), NADIR_OK);
+            push(&bus.to_master, &f);
+        }
+        step_ms();
+        if (status_of(2).state != NADIR_WHEEL_STATE_FAILED) break;
+    }
+    printf("spoofed boot-up + heartbeats on failed wheel 3: still FAILED after "
+           "%u ms, %u resets sent to it\n", k, bus.m.w[2].c.resets);
+    CHECK_EQ_INT(k, 2000);
+    CHECK(status_of(2).faults & NADIR_WHEEL_FAULT_UNTRUSTED);
+    CHECK(bus.m.w[2].c.resets >= 2u);
+    CHECK_EQ_INT(bus.m.w[2].c.recoveries, 0);
+    /* the real wheel back: through the procedure */
+    rw_node_inject(&bus.node[2], RW_INJ_SILENT, 0);
+    t = until_state(2, NADIR_WHEEL_STATE_OP, 1500);
+    CHECK(t >= 0);
+    CHECK_EQ_INT(bus.m.w[2].c.recoveries, 1);
+    auto_cmd = NULL;
+}
+
+/* settings the master refuses, leaving it unchanged */
+static void test_sheet_errors(void)
+{
+    nadir_rw_master_cfg_t cfg, bad;
+    nadir_rw_master_t m, before;
+    unsigned k, refused = 0, wrong = 0;
+    static const double junk[] = {0.0, -1.0, 1e300, -1e300, 0.0 * HUGE_VAL, HUGE_VAL, -HUGE_VAL};
+    nadir_rw_master_default_cfg(&cfg);
+    memset(&m, 0x5A, sizeof m);
+    before = m;
+#define SHEETBAD(stmt) do { bad = cfg; stmt; \
+        if (nadir_rw_master_init(&m, &bad, NADIR_MAX_WHEELS, master_tx, &bus, 0) != NADIR_EINVAL || \
+            memcmp(&m, &before, sizeof m) != 0) wrong++; else refused++; } while (0)
+    for (k = 0; k < sizeof junk / sizeof junk[0]; k++) {
+        unsigned w = k % NADIR_MAX_WHEELS;
+        double v = junk[k];
+        SHEETBAD(bad.sheet[w].max_speed_rad_s = v);
+        SHEETBAD(bad.sheet[w].max_torque_N_m = v);
+        SHEETBAD(bad.sheet[w].inertia_kg_m2 = v);
+        SHEETBAD(bad.sheet[w].max_current_A = v);
+        if (!(v >= 0.0 && v < 45.0)) SHEETBAD(bad.sheet[w].min_bus_V = v);
+        if (!(v > 10.0 && v <= 1e4)) SHEETBAD(bad.sheet[w].max_bus_V = v);
+        if (!(v >= -273.15 && v < 150.0)) SHEETBAD(bad.sheet[w].min_temp_C = v);
+        if (!(v > -60.0 && v <= 1e4)) SHEETBAD(bad.sheet[w].max_temp_C = v);
+        if (!(v >= 0.0 && v <= 10.0)) SHEETBAD(bad.speed_margin = v);
+        if (!(v >= 0.0 && v <= 10.0)) SHEETBAD(bad.overspeed_margin = v);
+        if (!(v >= 1.0 && v <= 100.0)) SHEETBAD(bad.accel_margin = v);
+    }
+    SHEETBAD(bad.sheet[3].min_bus_V = 50.0);           /* empty range */
+    SHEETBAD(bad.sheet[3].min_temp_C = 150.0);
+    SHEETBAD(bad.jitter_ns = 1000000001ULL);
+    SHEETBAD(bad.recover_statuses = 0);
+    SHEETBAD(bad.recover_statuses = 1001);
+    SHEETBAD(bad.recover_heartbeats = 0);
+    SHEETBAD(bad.recover_heartbeats = UINT32_MAX);
+#undef SHEETBAD
+    printf("data-sheet settings refused: %u (all leaving the master unchanged), "
+           "%u wrong\n", refused, wrong);
+    CHECK_EQ_INT(wrong, 0);
+    CHECK(refused > 60u);
+    /* a sheet beyond the configured wheels is not looked at */
+    bad = cfg;
+    bad.sheet[2].inertia_kg_m2 = 0.0 * HUGE_VAL;
+    CHECK_EQ_INT(nadir_rw_master_init(&m, &bad, 2, master_tx, &bus, 0), NADIR_OK);
+}
+
 /* the emulated wheel's physics alone */
 static void test_wheel_model(void)
 {
@@ -802,6 +1351,12 @@ int main(void)
     test_sync_mode();
     test_foreign_frames();
     test_errors();
+    test_plausible_speed();
+    test_plausible_current_hk();
+    test_plausible_mode_echo();
+    test_foreign_master();
+    test_recovery();
+    test_sheet_errors();
     test_wheel_model();
     return HARNESS_DONE();
 }

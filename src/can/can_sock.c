@@ -68,6 +68,17 @@ int nadir_can_sock_open(nadir_can_sock_t *s, const char *ifname,
         close(fd);
         return -e;
     }
+    /* never our own frames back (the default, made explicit: a frame with
+     * the master's identifiers that arrives is another master's) */
+    {
+        int zero = 0;
+        if (setsockopt(fd, SOL_CAN_RAW, CAN_RAW_RECV_OWN_MSGS, &zero,
+                       sizeof zero) < 0) {
+            int e = errno;
+            close(fd);
+            return -e;
+        }
+    }
     /* the kernel reports frames it dropped for us (receive queue full) */
     (void)setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &one, sizeof one);
     fl = fcntl(fd, F_GETFL, 0);

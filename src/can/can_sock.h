@@ -48,6 +48,9 @@ typedef struct {
  *          filt     nfilt filters (nfilt 0: every standard data frame)
  *          errors   non-zero: also receive controller error frames
  * Returned: s
+ * Notes:   The socket never receives the frames it sent itself
+ *          (CAN_RAW_RECV_OWN_MSGS is set to 0), but it does receive those
+ *          of other sockets on the same interface.
  * Returns: 0; -EINVAL (NULL, name too long, nfilt > NADIR_CAN_MAX_FILTERS);
  *          -ENODEV (no such interface); another negative errno value from
  *          socket/bind/setsockopt (-EAFNOSUPPORT: no CAN in this kernel).

@@ -7,12 +7,17 @@
 
 /* what the flight side listens to: EMCY (and SYNC), status, housekeeping,
  * heartbeat; each function code with node ids 0..15 (others are dropped in
- * the kernel, the codec rejects ids of nodes that are not configured) */
+ * the kernel, the codec rejects ids of nodes that are not configured); and
+ * the master's own identifiers, NMT and commands, which only another master
+ * can have sent (the socket does not receive its own frames,
+ * CAN_RAW_RECV_OWN_MSGS off): counted as foreign (rw_master.h) */
 static const nadir_can_filter_t RX_FILTERS[] = {
     {NADIR_RWBUS_FC_EMCY, 0x7F0u},
     {NADIR_RWBUS_FC_STATUS, 0x7F0u},
     {NADIR_RWBUS_FC_HK, 0x7F0u},
     {NADIR_RWBUS_FC_HEARTBEAT, 0x7F0u},
+    {NADIR_RWBUS_ID_NMT, 0x7FFu},
+    {NADIR_RWBUS_FC_CMD, 0x7F0u},
 };
 
 static int tx(void *ctx, const nadir_can_frame_t *f)

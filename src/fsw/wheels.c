@@ -68,7 +68,18 @@ int fsw_wheels_open(fsw_wheels_t *w, const char *spec, const nadir_sc_t *sc)
         return 0;
     }
     if (strncmp(spec, "can:", 4) == 0 && spec[4] != '\0') {
-        rc = nadir_can_wheels_open(&w->can, spec + 4, w->n, &w->can_if);
+        /* the driver checks every status against the scenario's wheels
+         * (speed limit, torque limit, inertia); current, voltage and
+         * temperature ranges are not in the scenario: the driver's
+         * defaults (rw_master.h) */
+        nadir_rw_master_cfg_t cfg;
+        nadir_rw_master_default_cfg(&cfg);
+        for (i = 0; i < w->n; i++) {
+            cfg.sheet[i].max_speed_rad_s = sc->wheels[i].max_speed_rad_s;
+            cfg.sheet[i].max_torque_N_m = sc->wheels[i].max_torque_N_m;
+            cfg.sheet[i].inertia_kg_m2 = sc->wheels[i].inertia_kg_m2;
+        }
+        rc = nadir_can_wheels_open_cfg(&w->can, spec + 4, w->n, &cfg, &w->can_if);
         if (rc != 0) {
             w->can.sock.fd = -1;
             return rc;

@@ -107,9 +107,12 @@ typedef struct {
 } fsw_wheels_t;
 
 /**
- * Open the backend named by spec for the wheels of sc.
- * Returns 0; -EINVAL (NULL, unknown spec, no wheels); for can:IFACE the
- * negative errno value of nadir_can_wheels_open (-ENODEV: no such
+ * Open the backend named by spec for the wheels of sc.  can:IFACE checks
+ * every status against sc's wheels (speed and torque limits, inertia; the
+ * other ranges are the driver's defaults, rw_master.h).
+ * Returns 0; -EINVAL (NULL, unknown spec, no wheels, wheel parameters the
+ * driver refuses); for can:IFACE the
+ * negative errno value of nadir_can_wheels_open_cfg (-ENODEV: no such
  * interface, -EAFNOSUPPORT: no CAN in this kernel).  On error w->kind is
  * FSW_WHEELS_NONE.
  */

@@ -208,6 +208,215 @@ static void fault_case(const char *name, unsigned node, uint32_t mask,
     CHECK(t >= 0);
 }
 
+/* ---- lies and other masters, injected from a socket of our own ---------- */
+
+#define T_IMPL_MS 20      /* an injected frame: the frame itself */
+#define T_IMPL_EMU_MS 30  /* the emulator's next status (10 ms period) */
+#define T_RECOVER_MS 3000 /* reset, boot-up, 10 statuses, 2 heartbeats,
+                             and the 300 ms fault hold of this test */
+
+static nadir_can_sock_t inj = {-1, 0, 0, 0, 0, 0, 0};
+
+static void inject(const nadir_rwbus_msg_t *m)
+{
+    nadir_can_frame_t f;
+    if (nadir_rwbus_encode(m, &f) != NADIR_OK || nadir_can_sock_send(&inj, &f) != 0) {
+        printf("inject: cannot send a %s frame\n", nadir_rwbus_kind_str(m->kind));
+        CHECK(0);
+    }
+}
+
+/* a status of wheel node as it is now, for a lie to change one field of */
+static nadir_rwbus_msg_t status_now(unsigned node)
+{
+    nadir_rwbus_msg_t m;
+    const nadir_wheel_status_t *s = &st[node - 1u];
+    memset(&m, 0, sizeof m);
+    m.kind = NADIR_RWBUS_STATUS;
+    m.node = (uint8_t)node;
+    m.u.status.speed_rad_s = s->speed_rad_s;
+    m.u.status.current_A = s->current_A;
+    m.u.status.echo_seq = (uint8_t)(s->echo_seq & 0xFFu);
+    m.u.status.mode = (uint8_t)cmd.sp[node - 1u].mode;
+    return m;
+}
+
+static nadir_rwbus_msg_t hk_now(unsigned node)
+{
+    nadir_rwbus_msg_t m;
+    const nadir_wheel_status_t *s = &st[node - 1u];
+    memset(&m, 0, sizeof m);
+    m.kind = NADIR_RWBUS_HK;
+    m.node = (uint8_t)node;
+    m.u.hk.temp_C = s->temp_C;
+    m.u.hk.bus_V = s->bus_V;
+    m.u.hk.torque_N_m = s->torque_N_m;
+    return m;
+}
+
+/* the fault bits on wheel node after a lie sent at t0, the time it took,
+ * its figure, and the recovery of every wheel afterwards */
+static void lie_case(const char *name, unsigned node, uint32_t mask, uint64_t t0,
+                     long limit_ms, int fails, const char *undo)
+{
+    char fig[64];
+    long t = wait_for(p_faults, node - 1u, mask, 1000), tr;
+    uint64_t t1 = mono_ns();
+    t = t < 0 ? -1 : (long)((t1 - t0) / MS);
+    printf("injected %s on wheel %u: faults 0x%05x, state %d after %ld ms (stated %ld ms)\n",
+           name, node, (unsigned)st[node - 1u].faults, (int)st[node - 1u].state, t, limit_ms);
+    snprintf(fig, sizeof fig, "detect_%s_ms", name);
+    figure(fig, (double)t, "ms");
+    CHECK(t >= 0 && t <= limit_ms);
+    if (fails) {
+        CHECK_EQ_INT(st[node - 1u].state, NADIR_WHEEL_STATE_FAILED);
+        CHECK(st[node - 1u].faults & NADIR_WHEEL_FAULT_UNTRUSTED);
+    } else {
+        CHECK_EQ_INT(st[node - 1u].state, NADIR_WHEEL_STATE_OP);
+    }
+    if (undo != NULL) {
+        ctl(undo);
+    }
+    tr = wait_for(p_all_clean, 0, 0, T_RECOVER_MS);
+    printf("  all wheels operational and clean again after %ld ms (recoveries of "
+           "wheel %u: %u)\n", tr, node, cw.m.w[node - 1u].c.recoveries);
+    CHECK(tr >= 0);
+}
+
+static void lies(const char *ifname)
+{
+    nadir_rwbus_msg_t m;
+    uint64_t t0;
+    unsigned k, rec0;
+    if (nadir_can_sock_open(&inj, ifname, NULL, 0, 0) != 0) {
+        CHECK(0);
+        return;
+    }
+    set_all(NADIR_WHEEL_MODE_SPEED, 50.0, -30.0, 100.0, 10.0);
+    for (k = 0; k < NW; k++) {
+        CHECK(wait_for(p_speed, k, 0, 5000) >= 0);
+    }
+    CHECK(wait_for(p_all_clean, 0, 0, 3000) >= 0);
+    /* +800 then -800 rad/s 1 ms apart */
+    m = status_now(1);
+    m.u.status.speed_rad_s = 800.0;
+    t0 = mono_ns();
+    inject(&m);
+    nap_us(1000);
+    m.u.status.speed_rad_s = -800.0;
+    inject(&m);
+    lie_case("impl_speed", 1, NADIR_WHEEL_FAULT_IMPL_SPEED | NADIR_WHEEL_FAULT_IMPL_ACCEL,
+             t0, T_IMPL_MS, 1, NULL);
+    /* a jump within the speed limit: 50 -> 150 rad/s */
+    m = status_now(1);
+    m.u.status.speed_rad_s += 100.0;
+    t0 = mono_ns();
+    inject(&m);
+    lie_case("impl_accel", 1, NADIR_WHEEL_FAULT_IMPL_ACCEL, t0, T_IMPL_MS, 1, NULL);
+    /* 20 A */
+    m = status_now(2);
+    m.u.status.current_A = 20.0;
+    t0 = mono_ns();
+    inject(&m);
+    lie_case("impl_current", 2, NADIR_WHEEL_FAULT_IMPL_CURRENT, t0, T_IMPL_MS, 1, NULL);
+    /* a 0 V bus */
+    m = hk_now(3);
+    m.u.hk.bus_V = 0.0;
+    t0 = mono_ns();
+    inject(&m);
+    lie_case("impl_voltage", 3, NADIR_WHEEL_FAULT_IMPL_VOLTAGE, t0, T_IMPL_MS, 1, NULL);
+    /* 199 degC */
+    m = hk_now(4);
+    m.u.hk.temp_C = 199.0;
+    t0 = mono_ns();
+    inject(&m);
+    lie_case("impl_temp", 4, NADIR_WHEEL_FAULT_IMPL_TEMP, t0, T_IMPL_MS, 1, NULL);
+    /* BRAKE, never commanded */
+    m = status_now(1);
+    m.u.status.mode = NADIR_RWBUS_MODE_BRAKE;
+    t0 = mono_ns();
+    inject(&m);
+    lie_case("mode", 1, NADIR_WHEEL_FAULT_MODE, t0, T_IMPL_MS, 1, NULL);
+    /* the echo of a command never sent */
+    m = status_now(2);
+    m.u.status.echo_seq = (uint8_t)((cmd.seq + 100u) & 0xFFu);
+    t0 = mono_ns();
+    inject(&m);
+    lie_case("echo", 2, NADIR_WHEEL_FAULT_ECHO, t0, T_IMPL_MS, 1, NULL);
+    /* another master: a command to wheel 3 (its own setpoint), an NMT
+     * start to all (they are started already), a SYNC */
+    {
+        uint32_t f0 = cw.m.c.foreign;
+        memset(&m, 0, sizeof m);
+        m.kind = NADIR_RWBUS_CMD; m.node = 3; m.u.cmd.mode = NADIR_RWBUS_MODE_SPEED;
+        m.u.cmd.seq = (uint8_t)(cmd.seq & 0xFFu); m.u.cmd.setpoint = 100.0;
+        m.u.cmd.timeout_s = 0.2;
+        t0 = mono_ns();
+        inject(&m);
+        lie_case("foreign_cmd", 3, NADIR_WHEEL_FAULT_FOREIGN | NADIR_WHEEL_FAULT_UNTRUSTED,
+                 t0, T_IMPL_MS, 1, NULL);
+        memset(&m, 0, sizeof m);
+        m.kind = NADIR_RWBUS_NMT; m.u.nmt.cs = NADIR_RWBUS_NMT_START; m.u.nmt.target = 0;
+        t0 = mono_ns();
+        inject(&m);
+        lie_case("foreign_nmt", 4, NADIR_WHEEL_FAULT_FOREIGN, t0, T_IMPL_MS, 0, NULL);
+        memset(&m, 0, sizeof m);
+        m.kind = NADIR_RWBUS_SYNC; m.u.sync.has_counter = 1; m.u.sync.counter = 1;
+        t0 = mono_ns();
+        inject(&m);
+        lie_case("foreign_sync", 2, NADIR_WHEEL_FAULT_FOREIGN, t0, T_IMPL_MS, 0, NULL);
+        printf("foreign master frames counted: %u (commands %u, NMT %u, SYNC %u)\n",
+               cw.m.c.foreign - f0, cw.m.c.foreign_cmd, cw.m.c.foreign_nmt,
+               cw.m.c.foreign_sync);
+        CHECK_EQ_INT(cw.m.c.foreign - f0, 3);
+    }
+    /* a node taking the id of a failed wheel: wheel 4 silent, then boot-up
+     * and operational heartbeats with its id for 1.5 s */
+    ctl("fault 4 silent on\n");
+    CHECK(wait_for(p_faults, 3, NADIR_WHEEL_FAULT_SILENT, 1000) >= 0);
+    rec0 = cw.m.w[3].c.recoveries;
+    memset(&m, 0, sizeof m);
+    m.kind = NADIR_RWBUS_HEARTBEAT; m.node = 4; m.u.hb.state = NADIR_RWBUS_HB_BOOTUP;
+    inject(&m);
+    {
+        uint64_t end = mono_ns() + 1500 * MS, next = 0;
+        int stayed = 1;
+        while (mono_ns() < end) {
+            if (mono_ns() >= next) {
+                next = mono_ns() + 100 * MS;
+                m.u.hb.state = NADIR_RWBUS_HB_OP;
+                inject(&m);
+            }
+            service();
+            if (st[3].state != NADIR_WHEEL_STATE_FAILED) stayed = 0;
+            nap_us(500);
+        }
+        printf("spoofed boot-up and heartbeats for 1.5 s on failed wheel 4: %s, "
+               "%u resets sent to it\n", stayed ? "still FAILED" : "NOT FAILED",
+               cw.m.w[3].c.resets);
+        CHECK(stayed);
+        CHECK_EQ_INT(cw.m.w[3].c.recoveries, rec0);
+    }
+    ctl("fault 4 silent off\n");
+    t0 = mono_ns();
+    CHECK(wait_for(p_state, 3, NADIR_WHEEL_STATE_OP, 3000) >= 0);
+    printf("  wheel 4 back through the procedure after %.0f ms\n",
+           (double)(mono_ns() - t0) * 1e-6);
+    figure("recover_after_silence_ms", (double)(mono_ns() - t0) * 1e-6, "ms");
+    CHECK_EQ_INT(cw.m.w[3].c.recoveries, rec0 + 1u);
+    CHECK(wait_for(p_all_clean, 0, 0, 3000) >= 0);
+    /* a rotor that seizes at 100 rad/s: it stops faster than the motor
+     * could stop it */
+    ctl("fault 3 stuck on\n");
+    t0 = mono_ns();
+    lie_case("seizure", 3, NADIR_WHEEL_FAULT_IMPL_ACCEL, t0, T_IMPL_EMU_MS, 1,
+             "fault 3 stuck off\n");
+    nadir_can_sock_close(&inj);
+    inj.fd = -1;
+    CHECK(wait_for(p_speed, 2, 0, 5000) >= 0);
+    CHECK(wait_for(p_all_clean, 0, 0, 3000) >= 0);
+}
+
 static int cmp_u64(const void *a, const void *b)
 {
     uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
@@ -482,6 +691,9 @@ int main(int argc, char **argv)
     fault_case("overtemp", 4, NADIR_WHEEL_FAULT_OVERTEMP | NADIR_WHEEL_FAULT_EMCY,
                T_OVERTEMP_MS);
     fault_case("babble", 1, NADIR_WHEEL_FAULT_BUS, T_BABBLE_MS);
+    /* from rest (a rotor seizing at speed is IMPL_ACCEL at once: lies()) */
+    set_all(NADIR_WHEEL_MODE_SPEED, 50.0, -30.0, 0.0, 10.0);
+    CHECK(wait_for(p_speed, 2, 0, 5000) >= 0);
     set_all(NADIR_WHEEL_MODE_TORQUE, 1e-3, 1e-3, 3e-3, 1e-3);
     run_ms(100);
     ctl("fault 3 stuck on\n");
@@ -528,6 +740,9 @@ int main(int argc, char **argv)
     CHECK_EQ_INT(st[1].faults & NADIR_WHEEL_FAULT_REBOOT, 0);
     CHECK(wait_for(p_speed, 1, 0, 5000) >= 0);
 
+    /* implausible statuses, other masters, spoofed node ids */
+    lies(ifname);
+
     /* bus-off reported by the controller */
     bus_off(ifname);
 
@@ -547,6 +762,12 @@ int main(int argc, char **argv)
                    cw.m.stats.rejected[k]);
         }
         printf("; kernel drops %u\n", cw.sock.rx_dropped);
+        printf("plausibility: %u frames refused, %u foreign master frames; per wheel "
+               "recoveries", cw.m.c.implausible, cw.m.c.foreign);
+        for (k = 0; k < NW; k++) {
+            printf(" %u", cw.m.w[k].c.recoveries);
+        }
+        printf("\n");
     }
     ctl("quit\n");
     {

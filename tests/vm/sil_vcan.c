@@ -48,6 +48,7 @@
 #define WF_OVERTEMP 0x0004
 #define WF_BAD_FRAMES 0x0100
 #define WF_BUS 0x0020
+#define WF_UNTRUSTED 0x40000 /* a silent wheel waits for the recovery procedure */
 #define ST_OP 3
 #define ST_FAILED 5
 
@@ -436,7 +437,9 @@ int main(int argc, char **argv)
     }
     CHECK(m.t_event_wall > 0.0 && (m.t_event_wall - m.t_inj_wall) * 1e3 <= m.detect_ms);
     /* a fault-bit event of that wheel only */
-    CHECK_EQ_INT((long)m.event_flags, (long)m.want_bit);
+    CHECK_EQ_INT((long)m.event_flags & (long)m.want_bit, (long)m.want_bit);
+    /* ... and nothing else than the bit and the wheel's distrust */
+    CHECK_EQ_INT((long)m.event_flags & ~(long)(m.want_bit | WF_UNTRUSTED), 0);
     if (m.t_state_flag_wall > 0.0) {
         printf("  FAULT_WHEEL in the state after %.0f ms (stated %.1f s)\n",
                (m.t_state_flag_wall - m.t_inj_wall) * 1e3, m.state_s);
