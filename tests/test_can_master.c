@@ -891,6 +891,11 @@ static void test_plausible_speed(void)
             }
         }
     }
+    /* a caller's clock that goes back: the same time (5 rad/s allowed) */
+    pm_setup(&cfg, 100.0, 5000 * MS);
+    CHECK_EQ_INT(status_refused(104.9, 0.0, 0, 0, 4000 * MS, &bits), 0);
+    CHECK_EQ_INT(status_refused(110.0, 0.0, 0, 0, 3000 * MS, &bits), 1);
+    CHECK_EQ_INT(bits, NADIR_WHEEL_FAULT_IMPL_ACCEL);
     printf("speed rate (2 x 50 rad/s^2 x (dt + 50 ms)): %u refused, %u taken, %u wrong\n",
            refused, taken, wrong);
     CHECK_EQ_INT(wrong, 0);

@@ -515,7 +515,9 @@ static uint32_t check_status(const nadir_rw_master_t *m,
     }
     if (w->t_spd_ns != 0) {
         /* |dOmega| <= margin * (tau_max / J) * (dt + jitter) + 2 LSB */
-        double dt = (double)(now - w->t_spd_ns) * 1e-9 +
+        /* a time before the reference (a caller's clock that went back)
+         * counts as the same time */
+        double dt = (now > w->t_spd_ns ? (double)(now - w->t_spd_ns) * 1e-9 : 0.0) +
                     (double)m->cfg.jitter_ns * 1e-9;
         double lim = m->cfg.accel_margin * h->max_torque_N_m / h->inertia_kg_m2 *
                      dt + 2.0 * NADIR_RWBUS_SPEED_LSB;

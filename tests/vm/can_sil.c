@@ -155,6 +155,30 @@ static int p_speed(size_t i, uint32_t unused)
            fabs(st[i].speed_rad_s - cmd.sp[i].setpoint) < 0.5;
 }
 
+static int p_settled(size_t i, uint32_t unused)
+{
+    size_t k;
+    (void)i;
+    (void)unused;
+    for (k = 0; k < NW; k++) {
+        if (st[k].state != NADIR_WHEEL_STATE_OP || st[k].faults != 0 ||
+            fabs(st[k].speed_rad_s - cmd.sp[k].setpoint) >= 0.05) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* silences of all wheels so far */
+static unsigned silences(void)
+{
+    unsigned k, n = 0;
+    for (k = 0; k < NW; k++) {
+        n += cw.m.w[k].c.silences;
+    }
+    return n;
+}
+
 static void ctl(const char *line)
 {
     int fd = open(ctl_path, O_WRONLY | O_NONBLOCK);
@@ -631,6 +655,12 @@ int main(int argc, char **argv)
         CHECK(t >= 0);
     }
     run_ms(1500); /* settle: the PI loop overshoots after saturating */
+    /* a stall of the emulated machine makes every wheel silent, hence
+     * FAILED until the recovery procedure, without commands meanwhile: wait
+     * for them to settle again (counted) */
+    t = wait_for(p_settled, 0, 0, 5000);
+    printf("speed mode: settled %ld ms after the 1.5 s (silences during it: %u)\n",
+           t, silences());
     for (k = 0; k < NW; k++) {
         printf("speed mode: wheel %zu at %.4f rad/s (set %.1f), echo %u/%u\n",
                k + 1, st[k].speed_rad_s, cmd.sp[k].setpoint,
@@ -642,16 +672,30 @@ int main(int argc, char **argv)
 
     /* torque mode: 1 mN m on a 1e-4 kg m^2 rotor: (tau - c)/J = 9 rad/s^2 */
     {
-        double w0, w1, dt;
+        double w0 = 0.0, w1 = 0.0, dt = 1.0;
         uint64_t t0, t1;
+        unsigned attempt, s0;
         set_all(NADIR_WHEEL_MODE_TORQUE, 1e-3, -1e-3, 0.0, 2e-3);
         run_ms(100);
-        w0 = st[0].speed_rad_s;
-        t0 = st[0].t_status_ns;
-        run_ms(1000);
-        w1 = st[0].speed_rad_s;
-        t1 = st[0].t_status_ns;
-        dt = (double)(t1 - t0) * 1e-9;
+        /* the rotor equation holds only while the wheel was commanded
+         * throughout: an emulator stall that fails the wheels (no command
+         * until they recover) makes the measurement void, and it is taken
+         * again (at most 3 times) */
+        for (attempt = 0; attempt < 3; attempt++) {
+            s0 = silences();
+            CHECK(wait_for(p_all_op, 0, 0, 3000) >= 0);
+            w0 = st[0].speed_rad_s;
+            t0 = st[0].t_status_ns;
+            run_ms(1000);
+            w1 = st[0].speed_rad_s;
+            t1 = st[0].t_status_ns;
+            dt = (double)(t1 - t0) * 1e-9;
+            if (silences() == s0 && st[0].state == NADIR_WHEEL_STATE_OP) {
+                break;
+            }
+            printf("torque mode: a wheel fell silent during the measurement "
+                   "(an emulator stall): again\n");
+        }
         printf("torque mode: wheel 1 %.3f -> %.3f rad/s in %.3f s: %.3f rad/s^2 "
                "(model 9.0 - viscous), torque %.6f N m\n", w0, w1, dt,
                (w1 - w0) / dt, st[0].torque_N_m);
