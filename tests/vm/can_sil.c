@@ -48,7 +48,7 @@ static nadir_wheel_if_t wif;
 static nadir_wheel_cmd_t cmd;
 static nadir_wheel_status_t st[NW];
 static int commanding;
-static uint64_t t_cmd_last, max_poll_ns;
+static uint64_t t_cmd_last, max_poll_ns, max_poll_cpu_ns;
 static const char *ctl_path;
 static pid_t emu_pid = -1;
 
@@ -81,12 +81,23 @@ static void drain_counter(void)
 }
 
 /* one poll (timed), and a command every 20 ms (50 Hz) while commanding */
+static uint64_t cpu_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return (uint64_t)ts.tv_sec * 1000000000ULL + (uint64_t)ts.tv_nsec;
+}
+
 static void service(void)
 {
     drain_counter();
-    uint64_t t0 = mono_ns(), t1;
+    uint64_t t0 = mono_ns(), t1, c0 = cpu_ns(), c1;
     int rc = wif.poll(wif.ctx, t0, st, NW);
     t1 = mono_ns();
+    c1 = cpu_ns();
+    if (c1 - c0 > max_poll_cpu_ns) {
+        max_poll_cpu_ns = c1 - c0;
+    }
     if (rc != 0) {
         printf("poll: %s\n", strerror(-rc));
     }
@@ -455,8 +466,15 @@ static void round_trip(void)
     int saved = commanding;
     commanding = 0;
     run_ms(30);
-    for (k = 0; k < N; k++) {
+    /* a command that meets a stall of the emulated machine (its wheels
+     * silent, then failed until they recover: no command goes out) is void
+     * and taken again; one lost otherwise is a failure */
+    unsigned voided = 0, lost = 0;
+    for (k = 0; got < N && k < N + 100u; k++) {
         uint64_t t0, now;
+        unsigned s0 = silences();
+        int echoed = 0;
+        if (wait_for(p_state, 0, NADIR_WHEEL_STATE_OP, 1000) < 0) continue;
         cmd.seq++;
         t0 = mono_ns();
         if (wif.command(wif.ctx, &cmd, t0) != 0) continue;
@@ -465,15 +483,26 @@ static void round_trip(void)
             wif.poll(wif.ctx, now, st, NW);
             if (st[0].echo_seq == cmd.seq) {
                 rt[got++] = now - t0;
+                echoed = 1;
                 break;
             }
             if (now - t0 > 100 * MS) break;
             nap_us(20);
         }
+        if (!echoed) {
+            if (silences() != s0 || st[0].state != NADIR_WHEEL_STATE_OP) {
+                voided++;
+            } else {
+                lost++;
+            }
+        }
         nap_us(5000);
     }
     qsort(rt, got, sizeof rt[0], cmp_u64);
+    printf("round trip: %zu commands echoed, %u void (a stall failed the wheel), "
+           "%u lost\n", got, voided, lost);
     CHECK_EQ_INT(got, N);
+    CHECK_EQ_INT(lost, 0);
     if (got > 0) {
         double med = (double)rt[got / 2] * 1e-6;
         double p99 = (double)rt[(got * 99) / 100] * 1e-6;
@@ -514,7 +543,7 @@ static void flood(const char *cangen, const char *ifname, const char *idmode,
 {
     char *argv[12];
     pid_t p;
-    uint32_t seq0;
+    uint32_t seq0, impl0, foreign0, sil0;
     size_t k;
     int status;
     argv[0] = arg(cangen);
@@ -524,8 +553,11 @@ static void flood(const char *cangen, const char *ifname, const char *idmode,
     argv[5] = arg("-I"); argv[6] = arg(idmode);
     argv[7] = arg("-L"); argv[8] = arg("8");
     argv[9] = NULL;
-    max_poll_ns = 0;
+    max_poll_ns = max_poll_cpu_ns = 0;
     seq0 = cmd.seq;
+    impl0 = cw.m.c.implausible;
+    foreign0 = cw.m.c.foreign;
+    sil0 = silences();
     /* a second socket without filters counts what is on the bus */
     if (nadir_can_sock_open(&counter, ifname, NULL, 0, 0) != 0) {
         CHECK(0);
@@ -538,20 +570,34 @@ static void flood(const char *cangen, const char *ifname, const char *idmode,
     waitpid(p, &status, 0);
     drain_counter();
     printf("flood %s: 2 s at %.0f frames/s seen (+%u dropped by the counting "
-           "socket), longest poll %.3f ms, batch limit hit %u times, %u commands "
-           "sent\n", label, (double)counter.rx_frames / 2.0, counter.rx_dropped,
-           (double)max_poll_ns * 1e-6, cw.batch_full, cmd.seq - seq0);
+           "socket), longest poll %.3f ms (CPU %.3f ms), batch limit hit %u times, "
+           "%u commands sent\n", label, (double)counter.rx_frames / 2.0,
+           counter.rx_dropped, (double)max_poll_ns * 1e-6,
+           (double)max_poll_cpu_ns * 1e-6, cw.batch_full, cmd.seq - seq0);
     nadir_can_sock_close(&counter);
     counter.fd = -1;
-    CHECK(max_poll_ns < 50 * MS);          /* never hangs */
+    /* never hangs: the poll's own work below 50 ms; its wall time also
+     * holds the emulated machine's stalls when the host is loaded (the
+     * emulator's "longest time between two rounds" line), bounded at 250 ms */
+    CHECK(max_poll_cpu_ns < 50 * MS);
+    CHECK(max_poll_ns < 250 * MS);
     CHECK(cmd.seq - seq0 >= 50u);           /* the loop kept its 50 Hz */
+    printf("  during it: %u frames refused as implausible, %u foreign master frames, "
+           "%u silences\n", cw.m.c.implausible - impl0, cw.m.c.foreign - foreign0,
+           silences() - sil0);
     if (strcmp(idmode, "r") != 0) {
-        /* a foreign identifier: dropped by the kernel filters, the wheels
-         * stay operational and keep tracking */
+        /* a foreign identifier: dropped by the kernel filters, nothing of it
+         * reaches the master; the wheels stay operational and keep tracking
+         * unless the flood stalled the emulated machine (its wheels silent:
+         * then they are back through the recovery procedure below) */
+        CHECK_EQ_INT(cw.m.c.implausible - impl0, 0);
+        CHECK_EQ_INT(cw.m.c.foreign - foreign0, 0);
         for (k = 0; k < NW; k++) {
-            CHECK_EQ_INT(st[k].state, NADIR_WHEEL_STATE_OP);
-            CHECK_EQ_INT(st[k].faults & NADIR_WHEEL_FAULT_SILENT, 0);
-            CHECK(cmd.seq - st[k].echo_seq <= 3u);
+            if (silences() == sil0) {
+                CHECK_EQ_INT(st[k].state, NADIR_WHEEL_STATE_OP);
+                CHECK_EQ_INT(st[k].faults & NADIR_WHEEL_FAULT_SILENT, 0);
+                CHECK(cmd.seq - st[k].echo_seq <= 3u);
+            }
         }
     }
     /* afterwards: all operational and clean again */
