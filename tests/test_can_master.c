@@ -1203,6 +1203,41 @@ static void test_recovery(void)
     CHECK(until_state(1, NADIR_WHEEL_STATE_OP, 1000) >= 0);
     CHECK_EQ_INT(bus.m.w[1].c.recoveries, 3 - 1);
 
+    /* a short silence (a stalled transmitter, 100 ms): no reset, its next
+     * 10 statuses must continue what it said before */
+    r0 = bus.nmt_sent[NADIR_RWBUS_NMT_RESET_COMM];
+    rw_node_inject(&bus.node[0], RW_INJ_SILENT, 1);
+    CHECK(until_state(0, NADIR_WHEEL_STATE_FAILED, 100) >= 0);
+    run_ms(70);
+    rw_node_inject(&bus.node[0], RW_INJ_SILENT, 0);
+    t = until_state(0, NADIR_WHEEL_STATE_OP, 1000);
+    printf("short silence of wheel 1: trusted again %ld ms after it spoke again "
+           "(10 statuses), no reset\n", t);
+    CHECK(t >= 90 && t <= 110);
+    CHECK_EQ_INT(bus.nmt_sent[NADIR_RWBUS_NMT_RESET_COMM], r0);
+    CHECK_EQ_INT(bus.m.w[0].c.recoveries, 1);
+    /* ... but a status that does not continue it (a node taking the id
+     * with another speed) means the full procedure */
+    rw_node_inject(&bus.node[0], RW_INJ_SILENT, 1);
+    CHECK(until_state(0, NADIR_WHEEL_STATE_FAILED, 100) >= 0);
+    {
+        nadir_rwbus_msg_t sm;
+        sm.kind = NADIR_RWBUS_STATUS; sm.node = 1;
+        sm.u.status.speed_rad_s = status_of(0).speed_rad_s + 40.0;
+        sm.u.status.current_A = 0.0; sm.u.status.echo_seq = (uint8_t)c.seq;
+        sm.u.status.mode = NADIR_RWBUS_MODE_SPEED; sm.u.status.faults = 0;
+        CHECK_EQ_INT(nadir_rwbus_encode(&sm, &f), NADIR_OK);
+        push(&bus.to_master, &f);
+    }
+    run_ms(5);
+    CHECK(status_of(0).faults & NADIR_WHEEL_FAULT_IMPL_ACCEL);
+    CHECK_EQ_INT(bus.m.w[0].full, 1);
+    rw_node_inject(&bus.node[0], RW_INJ_SILENT, 0);
+    t = until_state(0, NADIR_WHEEL_STATE_OP, 1500);
+    CHECK(t >= 0);
+    CHECK_EQ_INT(bus.nmt_sent[NADIR_RWBUS_NMT_RESET_COMM], r0 + 1u);
+    CHECK_EQ_INT(bus.m.w[0].c.recoveries, 2);
+
     /* a node taking the id of a failed (silent) wheel: boot-up and
      * heartbeats alone never clear FAILED */
     rw_node_inject(&bus.node[2], RW_INJ_SILENT, 1);

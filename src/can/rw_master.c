@@ -159,18 +159,21 @@ static void implausible(nadir_rw_master_t *m, nadir_rw_wheel_t *w, size_t i,
     m->c.implausible++;
     push_event(m, now, (uint8_t)(i + 1u), NADIR_RW_EV_IMPLAUSIBLE, can_id, bits);
     distrust(m, w, i, now);
+    w->full = 1;
 }
 
 /* recovery: enough plausible statuses and operational heartbeats after the
- * boot-up that answered our reset */
+ * boot-up that answered our reset (phase 2), or enough plausible statuses
+ * continuing what it said before a short silence (phase 3) */
 static void maybe_recovered(nadir_rw_master_t *m, nadir_rw_wheel_t *w,
                             size_t i, uint64_t now)
 {
-    if (w->untrusted && w->phase == 2 &&
-        w->st.state == NADIR_WHEEL_STATE_OP &&
+    if (w->untrusted && w->st.state == NADIR_WHEEL_STATE_OP &&
         w->good_statuses >= m->cfg.recover_statuses &&
-        w->good_hbs >= m->cfg.recover_heartbeats) {
+        (w->phase == 3 ||
+         (w->phase == 2 && w->good_hbs >= m->cfg.recover_heartbeats))) {
         w->untrusted = 0;
+        w->full = 0;
         w->phase = 0;
         w->reset_soon = 0;
         w->c.recoveries++;
@@ -303,6 +306,7 @@ nadir_status_t nadir_rw_master_init(nadir_rw_master_t *m,
         w->ring_n = w->ring_head = 0;
         w->booted = 0;
         w->untrusted = 0;
+        w->full = 0;
         w->phase = 0;
         w->reset_soon = 0;
         w->good_statuses = w->good_hbs = 0;
@@ -408,6 +412,7 @@ static int rx_foreign(nadir_rw_master_t *m, const nadir_can_frame_t *f,
         if ((id & 0x780u) == NADIR_RWBUS_FC_CMD) {
             /* someone else may be driving it: not trusted */
             distrust(m, w, i, now);
+            w->full = 1;
         }
     }
     /* one event per hold time: a flood must not flush the log */
@@ -418,6 +423,17 @@ static int rx_foreign(nadir_rw_master_t *m, const nadir_can_frame_t *f,
                    NADIR_RW_EV_FOREIGN, (uint16_t)id, NADIR_WHEEL_FAULT_FOREIGN);
     }
     return 1;
+}
+
+/* a wheel back from a silence that is no longer operational has lost its
+ * state: the full procedure */
+static void lost_op(nadir_rw_wheel_t *w)
+{
+    if (w->untrusted && w->phase == 3) {
+        w->phase = 0;
+        w->full = 1;
+        w->reset_soon = 1;
+    }
 }
 
 static void rx_heartbeat(nadir_rw_master_t *m, nadir_rw_wheel_t *w, size_t i,
@@ -443,6 +459,7 @@ static void rx_heartbeat(nadir_rw_master_t *m, nadir_rw_wheel_t *w, size_t i,
                  * id) does not clear FAILED: reset it ourselves */
                 w->phase = 0;
                 w->reset_soon = 1;
+                w->full = 1;
             }
         }
         w->t_reset_ns = 0;
@@ -462,6 +479,7 @@ static void rx_heartbeat(nadir_rw_master_t *m, nadir_rw_wheel_t *w, size_t i,
             set_state(m, w, i, NADIR_WHEEL_STATE_PREOP, now);
         }
         w->nmt_pending = w->want_op;
+        lost_op(w);
         break;
     case NADIR_RWBUS_HB_OP:
         set_state(m, w, i, NADIR_WHEEL_STATE_OP, now);
@@ -473,6 +491,7 @@ static void rx_heartbeat(nadir_rw_master_t *m, nadir_rw_wheel_t *w, size_t i,
         break;
     default: /* stopped */
         set_state(m, w, i, NADIR_WHEEL_STATE_STOPPED, now);
+        lost_op(w);
         w->nmt_pending = w->want_op;
         break;
     }
@@ -581,7 +600,7 @@ static void rx_status(nadir_rw_master_t *m, nadir_rw_wheel_t *w, size_t i,
                                    (1.0 + m->cfg.overspeed_margin)) {
         observe(w, NADIR_WHEEL_FAULT_OVERSPEED, now);
     }
-    if (w->untrusted && w->phase == 2) {
+    if (w->untrusted && (w->phase == 2 || w->phase == 3)) {
         w->good_statuses++;
         maybe_recovered(m, w, i, now);
     }
@@ -676,11 +695,20 @@ void nadir_rw_master_rx(nadir_rw_master_t *m, const nadir_can_frame_t *f,
             set_state(m, w, i, NADIR_WHEEL_STATE_UNKNOWN, now_ns);
         }
     }
-    if (w->untrusted && w->phase != 2 &&
+    if (w->untrusted && w->phase != 2 && w->phase != 3 &&
         !(msg.kind == NADIR_RWBUS_HEARTBEAT &&
           msg.u.hb.state == NADIR_RWBUS_HB_BOOTUP)) {
-        /* heard, but not through the procedure: reset it (when allowed) */
-        w->reset_soon = 1;
+        if (!w->full) {
+            /* back from a silence shorter than the first reset, nothing
+             * else against it: its next statuses must continue what it
+             * said before (speed, echo, mode), recover_statuses of them */
+            w->phase = 3;
+            w->good_statuses = w->good_hbs = 0;
+        } else {
+            /* heard, but not through the procedure: reset it (when
+             * allowed) */
+            w->reset_soon = 1;
+        }
     }
     switch (msg.kind) {
     case NADIR_RWBUS_HEARTBEAT:
@@ -849,7 +877,7 @@ void nadir_rw_master_tick(nadir_rw_master_t *m, uint64_t now_ns)
             distrust(m, w, i, now_ns); /* back only through the procedure */
             w->reset_soon = 0;
         }
-        if ((w->silent || w->untrusted) && w->phase != 2) {
+        if ((w->silent || w->untrusted) && w->phase != 2 && w->phase != 3) {
             /* try to bring it back: reset its communication (CiA 301
              * §7.2.8.3.1), which makes a live node send a boot-up.  A
              * silent wheel not at once: a reset stops the motor of a wheel
@@ -864,6 +892,7 @@ void nadir_rw_master_tick(nadir_rw_master_t *m, uint64_t now_ns)
                 w->t_reset_ns = now_ns;
                 w->reset_soon = 0;
                 w->phase = 1;
+                w->full = 1; /* it will boot: the full procedure */
                 w->c.resets++;
                 (void)send_nmt(m, (unsigned)i + 1u,
                                NADIR_RWBUS_NMT_RESET_COMM, now_ns);
@@ -936,6 +965,7 @@ int nadir_rw_master_nmt(nadir_rw_master_t *m, unsigned node, unsigned cs,
             if (w->untrusted) {
                 w->phase = 1; /* its boot-up answers this reset */
                 w->reset_soon = 0;
+                w->full = 1;
             }
         }
     }

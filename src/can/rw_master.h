@@ -31,7 +31,11 @@
  * and then needs cfg.recover_statuses plausible statuses and
  * cfg.recover_heartbeats operational heartbeats with no new fault.  A
  * boot-up or heartbeat alone (another node taking the id) never clears it.
- * A silent wheel goes through the same procedure when it is heard again.
+ * A wheel that was only silent, and is heard again before the first reset
+ * (cfg.retry_ns) still operational, needs cfg.recover_statuses plausible
+ * statuses that continue what it said before (speed within the rate bound
+ * of its last plausible speed, the echo and mode of commands sent); any
+ * other sign (a boot-up, pre-operational, a lie) means the full procedure.
  * Bus-off (reported by the transport) stops all sending until the
  * controller reports its restart, or frames arrive more than a heartbeat
  * period after the bus-off.
@@ -189,7 +193,10 @@ typedef struct {
     uint8_t booted;               /**< boot-up seen, no command since */
     uint8_t untrusted;            /**< FAILED until the recovery procedure */
     uint8_t phase;                /**< recovery: 0 reset owed, 1 reset sent,
-                                       2 boot-up seen, counting */
+                                       2 boot-up seen, counting; 3 back from
+                                       a short silence, counting */
+    uint8_t full;                 /**< the full procedure is owed (a lie, a
+                                       foreign command, a reboot, a reset) */
     uint8_t reset_soon;           /**< send the recovery reset when allowed */
     uint32_t good_statuses;       /**< recovery: plausible statuses */
     uint32_t good_hbs;            /**< recovery: operational heartbeats */
