@@ -8,7 +8,10 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <lcm/eventlog.h>
 
@@ -267,14 +270,39 @@ void report_print(const report_t *r, FILE *out)
             (long long)r->n_limit_events);
 }
 
+/* An output file of the run directory: created or truncated with the
+ * user's umask, never through a symbolic link, and only a regular file
+ * (a fifo, a device or a directory of that name is refused). */
+static FILE *open_out(const char *path)
+{
+    struct stat st;
+    FILE *f;
+    int fd = open(path, O_WRONLY | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0666);
+    if (fd < 0) {
+        return NULL;
+    }
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || ftruncate(fd, 0) != 0) {
+        (void)close(fd);
+        errno = EINVAL;
+        return NULL;
+    }
+    f = fdopen(fd, "w");
+    if (f == NULL) {
+        (void)close(fd);
+    }
+    return f;
+}
+
 static int write_plots(const char *dir, int nw, FILE *err)
 {
     char path[4200];
     FILE *g;
     int i, n;
     n = snprintf(path, sizeof path, "%s/plots.gp", dir);
-    if (n < 0 || (size_t)n >= sizeof path || (g = fopen(path, "w")) == NULL) {
-        fprintf(err, "cannot write %s/plots.gp\n", dir);
+    if (n < 0 || (size_t)n >= sizeof path || (g = open_out(path)) == NULL) {
+        fprintf(err, "cannot write %s/plots.gp: %s\n", dir,
+                errno == EINVAL ? "not a regular file"
+                : errno == ELOOP ? "a symbolic link (not written through)" : strerror(errno));
         return -1;
     }
     fprintf(g, "# gnuplot script written by nadir-sil-report: gnuplot %s/plots.gp\n"
@@ -330,8 +358,10 @@ int report_make(const char *log_path, const char *dir, double settle_band_rad,
     int n, rc = 0, st;
 
     n = snprintf(path, sizeof path, "%s/sil.csv", dir);
-    if (n < 0 || (size_t)n >= sizeof path || (csv = fopen(path, "w")) == NULL) {
-        fprintf(err, "cannot write %s/sil.csv\n", dir);
+    if (n < 0 || (size_t)n >= sizeof path || (csv = open_out(path)) == NULL) {
+        fprintf(err, "cannot write %s/sil.csv: %s\n", dir,
+                errno == EINVAL ? "not a regular file"
+                : errno == ELOOP ? "a symbolic link (not written through)" : strerror(errno));
         return -1;
     }
     memset(&r, 0, sizeof r);
@@ -346,15 +376,36 @@ int report_make(const char *log_path, const char *dir, double settle_band_rad,
     }
     report_print(&r, out);
     n = snprintf(path, sizeof path, "%s/summary.txt", dir);
-    if (n > 0 && (size_t)n < sizeof path && (sum = fopen(path, "w")) != NULL) {
-        report_print(&r, sum);
-        fclose(sum);
+    if (n < 0 || (size_t)n >= sizeof path || (sum = open_out(path)) == NULL) {
+        fprintf(err, "cannot write %s/summary.txt: %s\n", dir,
+                errno == EINVAL ? "not a regular file"
+                : errno == ELOOP ? "a symbolic link (not written through)" : strerror(errno));
+        return 1;
+    }
+    report_print(&r, sum);
+    if (fclose(sum) != 0) {
+        fprintf(err, "error writing %s\n", path);
+        return 1;
     }
     if (r.n.undecoded != 0) {
         rc = 1;
     }
     if (r.n.state == 0 || write_plots(dir, r.n_wheels, err) != 0) {
         return 1;
+    }
+    {
+        static const char *const png[] = {"pointing.png", "rates.png", "wheels.png",
+                                          "torques.png"};
+        struct stat pst;
+        size_t k;
+        for (k = 0; k < sizeof png / sizeof png[0]; k++) {
+            n = snprintf(path, sizeof path, "%s/%s", dir, png[k]);
+            if (n > 0 && (size_t)n < sizeof path && lstat(path, &pst) == 0 &&
+                !S_ISREG(pst.st_mode)) {
+                fprintf(err, "%s exists and is not a regular file: no plots written\n", path);
+                return 1;
+            }
+        }
     }
     n = snprintf(cmd, sizeof cmd, "command -v gnuplot >/dev/null 2>&1 && gnuplot '%s/plots.gp'",
                  dir);

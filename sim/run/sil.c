@@ -424,10 +424,32 @@ static int run_in_process(const opts_t *o, const char *log)
     return rc;
 }
 
+/* The run directory: others must not be able to plant files (symbolic
+ * links) in it, so it is ours and writable by us alone. */
+static int out_dir_ok(const char *dir)
+{
+    struct stat st;
+    if (stat(dir, &st) != 0) {
+        fprintf(stderr, "nadir-sil: %s: %s\n", dir, strerror(errno));
+        return -1;
+    }
+    if (!S_ISDIR(st.st_mode)) {
+        fprintf(stderr, "nadir-sil: %s is not a directory\n", dir);
+        return -1;
+    }
+    if (st.st_uid != geteuid() || (st.st_mode & (S_IWGRP | S_IWOTH)) != 0) {
+        fprintf(stderr, "nadir-sil: %s is not a directory of yours that only you can "
+                        "write: refusing to write the run's files there\n", dir);
+        return -1;
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     opts_t o;
     char log[PATH_MAX + 16];
+    struct stat lst;
     int i, rc;
     double t0 = fsw_mono_s();
 
@@ -482,7 +504,14 @@ int main(int argc, char **argv)
         fprintf(stderr, "nadir-sil: %s: %s\n", o.dir, strerror(errno));
         return 1;
     }
+    if (out_dir_ok(o.dir) != 0) {
+        return 1;
+    }
     snprintf(log, sizeof log, "%s/sil.lcm", o.dir);
+    if (lstat(log, &lst) == 0 && !S_ISREG(lst.st_mode)) {
+        fprintf(stderr, "nadir-sil: %s exists and is not a regular file: not replaced\n", log);
+        return 1;
+    }
     remove(log);
     if (o.in_netns) {
         if (!nadir_lcm_only_loopback()) {
