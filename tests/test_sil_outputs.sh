@@ -55,6 +55,23 @@ done
 : > "$t/afile"
 run "$t/afile"; rc=$?; n=$((n + 1))
 [ "$rc" -ne 0 ] && ok || bad "a regular file as the directory accepted"
+# nadir-fsw --log: the same rule for the LCM log it writes
+fsw=$b/bin/nadir-fsw
+for kind in symlink fifo query; do
+    d="$t/log-$kind"; mkdir -m 700 "$d"; echo keep > "$t/victim"
+    case $kind in
+    symlink) ln -s "$t/victim" "$d/x.lcm"; p="$d/x.lcm" ;;
+    fifo) mkfifo "$d/x.lcm"; p="$d/x.lcm" ;;
+    query) p="$d/x.lcm?mode=r" ;;
+    esac
+    timeout 30 "$fsw" "$scn" --insecure --url memq:// --duration 1 --log "$p" >"$t/out" 2>&1
+    rc=$?; n=$((n + 1))
+    [ "$rc" -ne 0 ] && ok || bad "nadir-fsw --log on a $kind: exit 0"
+    [ "$(cat "$t/victim")" = keep ] && ok || bad "nadir-fsw --log on a $kind: victim changed"
+    grep -q "cannot write the LCM log" "$t/out" && ok || bad "nadir-fsw --log on a $kind: $(tail -1 "$t/out")"
+done
+timeout 30 "$fsw" "$scn" --insecure --url memq:// --duration 1 --log "$t/fresh/f.lcm" >"$t/out" 2>&1 \
+    && [ -s "$t/fresh/f.lcm" ] && ok || bad "nadir-fsw --log on a new file: $(tail -1 "$t/out")"
 echo "sil outputs: $n hostile targets tried"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

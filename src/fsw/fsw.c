@@ -251,7 +251,10 @@ int fsw_init(fsw_t *f, const sil_cfg_t *cfg, const fsw_opts_t *o,
     }
     nadir_bridge_set_time(&f->bridge, 0, f->s.t.tt_ns);
     if (o->log_path != NULL && nadir_bridge_open_log(&f->bridge, o->log_path) != 0) {
-        fprintf(err, "nadir-fsw: cannot write the LCM log %s\n", o->log_path);
+        fprintf(err, "nadir-fsw: cannot write the LCM log %s: %s\n", o->log_path,
+                errno == EINVAL ? "a '?' in the path"
+                : errno == EEXIST ? "it exists and is not a regular file"
+                : "liblcm could not create it");
         nadir_bridge_close(&f->bridge);
         fsw_wheels_close(&f->wheels);
         return -1;

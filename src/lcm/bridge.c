@@ -4,10 +4,12 @@
 #include "bridge.h"
 
 #include <dirent.h>
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -445,6 +447,20 @@ int nadir_bridge_open_log(nadir_bridge_t *b, const char *path)
     int n;
     if (b == NULL || path == NULL || path[0] == '\0' || b->log != NULL) {
         return -1;
+    }
+    /* liblcm opens the log with fopen: refuse what that would replace or
+     * write through (a link, fifo or device), and a '?' that would read as
+     * a URL option */
+    {
+        struct stat st;
+        if (strchr(path, '?') != NULL) {
+            errno = EINVAL;
+            return -1;
+        }
+        if (lstat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+            errno = EEXIST;
+            return -1;
+        }
     }
     n = snprintf(url, sizeof url, "file://%s?mode=w", path);
     if (n < 0 || (size_t)n >= sizeof url) {

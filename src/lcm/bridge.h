@@ -236,7 +236,10 @@ int nadir_bridge_init(nadir_bridge_t *b, const nadir_bridge_cfg_t *cfg,
                       lcm_t *lcm, nadir_wheel_if_t wif);
 
 /** Also write every message published and received into an LCM log
- *  (file:// provider, mode w).  Returns 0 or -1. */
+ *  (file:// provider, mode w).  Returns 0 or -1 with errno: EINVAL for a
+ *  path with '?' (a URL option to liblcm), EEXIST for a path that exists
+ *  and is not a regular file (a link, fifo or device is not replaced or
+ *  written through), else liblcm failed to create it. */
 int nadir_bridge_open_log(nadir_bridge_t *b, const char *path);
 
 /** Close the log, unsubscribe, destroy an owned lcm. */
