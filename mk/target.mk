@@ -1,0 +1,84 @@
+# mk/target.mk - the core on emulated flight processors: bare-metal images
+# for ARM's MPS2 boards under qemu-system-arm, mps2-an500 (Cortex-M7,
+# double-precision FPU) and mps2-an386 (Cortex-M4F, double in software),
+# with the project's own board support (sim/target/mps2; docs/target.md).
+#
+#   make target-test   the core's unit tests on both boards, the digest of
+#                      key results against the host's, and the fault and
+#                      timeout checks of the runner; "N passed, N failed"
+#   make bench-target  instructions per nadir_prop_step per board and
+#                      configuration (qemu -icount), the M4F's cost by part,
+#                      flash, RAM and painted stack ($(B)/target/bench/)
+#
+# `make test` runs target-test (TEST_EXTRA).  The core is the same sources
+# built with mk/flight.mk's target flags (FL_M7, FL_M4F).
+
+TG := $(B)/target
+QEMU_ARM ?= qemu-system-arm
+TG_TIMEOUT ?= 600
+TG_BOARDS := m7 m4f
+TG_FLAGS_m7 := $(FL_M7)
+TG_FLAGS_m4f := $(FL_M4F)
+TG_MACHINE_m7 := mps2-an500
+TG_MACHINE_m4f := mps2-an386
+TG_BSP_SRC := sim/target/mps2/startup.c
+TG_BSP_DEP := $(TG_BSP_SRC) sim/target/mps2/bsp.h sim/target/mps2/mps2.ld
+# the project's warnings for our code; the board support needs GNU C for
+# its inline assembly (the core and the tests stay C99)
+TG_CFLAGS = $(WARN) -O2 -g $(TG_FLAGS_$(1)) -ffunction-sections -fdata-sections -Iinclude
+TG_LDFLAGS = $(TG_FLAGS_$(1)) --specs=rdimon.specs -nostartfiles -T sim/target/mps2/mps2.ld \
+             -Wl,--gc-sections
+# The core's tests that run on the boards: all of mk/flight.mk's list.
+# test_gravity reads one file (tests/data/gravity/small.gfc) through
+# semihosting from the top of the tree; the others have their data
+# compiled in.
+TG_TESTS := $(FL_CORE_TNAMES)
+
+ifeq ($(FL_NESTED),)
+TEST_EXTRA += $(FL)/t/target-m7 $(FL)/t/target-m4f $(FL)/t/target-digest $(FL)/t/target-runner
+endif
+
+.PHONY: target-test bench-target target-images
+
+# tg_board,BOARD: the library, the board support, the test images
+define tg_board
+$(TG)/$(1)/libnadir.a: $(CORE_SRC) $(wildcard include/nadir/*.h src/core/*.h)
+	@$$(MAKE) --no-print-directory FL_NESTED=1 B=$(TG)/$(1) CC=$(FL_ARM_CC) \
+	    AR=arm-none-eabi-ar CFLAGS="-O2 -g $(TG_FLAGS_$(1)) -ffunction-sections -fdata-sections" \
+	    $(TG)/$(1)/libnadir.a
+$(TG)/$(1)/obj/bsp.o: $(TG_BSP_DEP)
+	@mkdir -p $$(@D)
+	$(FL_ARM_CC) $(call TG_CFLAGS,$(1)) -std=gnu99 $(DEPFLAGS) -c $(TG_BSP_SRC) -o $$@
+$(TG)/$(1)/tests/%.elf: tests/%.c tests/harness.h $(TG)/$(1)/obj/bsp.o $(TG)/$(1)/libnadir.a
+	@mkdir -p $$(@D)
+	$(FL_ARM_CC) $(call TG_CFLAGS,$(1)) -Itests $(DEPFLAGS) $$< $(TG)/$(1)/obj/bsp.o \
+	    $(TG)/$(1)/libnadir.a $(call TG_LDFLAGS,$(1)) -lm -o $$@
+$(TG)/$(1)/sim/%.elf: sim/target/%.c $(wildcard sim/target/*.h bench/scene.h) \
+                      $(TG)/$(1)/obj/bsp.o $(TG)/$(1)/libnadir.a
+	@mkdir -p $$(@D)
+	$(FL_ARM_CC) $(call TG_CFLAGS,$(1)) -Isim/target/mps2 -Isim/target -Ibench $(DEPFLAGS) \
+	    $$< $(TG)/$(1)/obj/bsp.o $(TG)/$(1)/libnadir.a $(call TG_LDFLAGS,$(1)) -lm -o $$@
+$(FL)/t/target-$(1): $(TG_TESTS:%=$(TG)/$(1)/tests/%.elf) FORCE
+	$$(call fl_wrap,sh tools/run-suite.sh -j 2 -w "sh tools/target-qemu.sh $(TG_MACHINE_$(1)) $(TG_TIMEOUT)" $(TG)/$(1)/logs $(TG)/$(1) $(TG_TESTS:%=$(TG)/$(1)/tests/%.elf))
+endef
+$(foreach b,$(TG_BOARDS),$(eval $(call tg_board,$(b))))
+
+# the digest of key results: the same program on the host and each board
+$(TG)/host/digest: sim/target/digest.c $(B)/libnadir.a
+	@mkdir -p $(@D)
+	$(CC) $(NADIR_CFLAGS) $< $(B)/libnadir.a $(LDFLAGS) -lm -o $@
+$(FL)/t/target-digest: $(TG)/host/digest $(TG_BOARDS:%=$(TG)/%/sim/digest.elf) FORCE
+	$(call fl_wrap,sh tools/target-digest.sh $(TG))
+
+# the runner's own promises: a fault, a hang and a failed check each fail
+$(TG)/m7/self/%.elf: sim/target/selftest.c $(TG)/m7/obj/bsp.o
+	@mkdir -p $(@D)
+	$(FL_ARM_CC) $(call TG_CFLAGS,m7) -Isim/target/mps2 -Itests -DSELFTEST_$* $< \
+	    $(TG)/m7/obj/bsp.o $(call TG_LDFLAGS,m7) -lm -o $@
+TG_SELF := pass check udf bus div0 hang stack
+$(FL)/t/target-runner: $(TG_SELF:%=$(TG)/m7/self/%.elf) FORCE
+	$(call fl_wrap,sh tools/target-selftest.sh $(TG)/m7/self)
+
+target-images: $(foreach b,$(TG_BOARDS),$(TG_TESTS:%=$(TG)/$(b)/tests/%.elf))
+target-test: $(FL)/t/target-m7 $(FL)/t/target-m4f $(FL)/t/target-digest $(FL)/t/target-runner
+	@sh tools/run-suite.sh $(TG)/logs $(TG) $^
