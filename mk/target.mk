@@ -28,14 +28,24 @@ TG_BSP_DEP := $(TG_BSP_SRC) sim/target/mps2/bsp.h sim/target/mps2/mps2.ld
 TG_CFLAGS = $(WARN) -O2 -g $(TG_FLAGS_$(1)) -ffunction-sections -fdata-sections -Iinclude
 TG_LDFLAGS = $(TG_FLAGS_$(1)) --specs=rdimon.specs -nostartfiles -T sim/target/mps2/mps2.ld \
              -Wl,--gc-sections
-# The core's tests that run on the boards: all of mk/flight.mk's list.
-# test_gravity reads one file (tests/data/gravity/small.gfc) through
-# semihosting from the top of the tree; the others have their data
-# compiled in.
-TG_TESTS := $(FL_CORE_TNAMES)
+# The core's tests on the boards (mk/flight.mk's list; none needed a
+# change: their data is compiled in, and test_gravity reads its one file,
+# tests/data/gravity/small.gfc, through semihosting from the top of the
+# tree).  Under qemu's TCG a double operation of the M7 costs the host
+# about 40 times what it does natively, and the M4F's software double
+# another 20 or so: `make test` runs on the M7 every test but test_prop
+# (its 4 x 86 400 one-day invariant runs take more than 5 minutes there;
+# the digest runs every configuration of the step instead) and on the M4F
+# the tests that end within a minute.  TG_FULL=1 runs every test on both
+# boards (about an hour).
+TG_SLOW_m7 := test_prop
+TG_SLOW_m4f := test_gravity test_orbit test_prop
+TG_TESTS_m7 := $(if $(TG_FULL),$(FL_CORE_TNAMES),$(filter-out $(TG_SLOW_m7),$(FL_CORE_TNAMES)))
+TG_TESTS_m4f := $(if $(TG_FULL),$(FL_CORE_TNAMES),$(filter-out $(TG_SLOW_m4f),$(FL_CORE_TNAMES)))
 
 ifeq ($(FL_NESTED),)
-TEST_EXTRA += $(FL)/t/target-m7 $(FL)/t/target-m4f $(FL)/t/target-digest $(FL)/t/target-runner
+TEST_EXTRA += $(FL)/t/target-m7 $(FL)/t/target-m4f $(FL)/t/target-digest $(FL)/t/target-runner \
+              $(FL)/t/target-loop
 endif
 
 .PHONY: target-test bench-target target-images
@@ -58,15 +68,15 @@ $(TG)/$(1)/sim/%.elf: sim/target/%.c $(wildcard sim/target/*.h bench/scene.h) \
 	@mkdir -p $$(@D)
 	$(FL_ARM_CC) $(call TG_CFLAGS,$(1)) -Isim/target/mps2 -Isim/target -Ibench $(DEPFLAGS) \
 	    $$< $(TG)/$(1)/obj/bsp.o $(TG)/$(1)/libnadir.a $(call TG_LDFLAGS,$(1)) -lm -o $$@
-$(FL)/t/target-$(1): $(TG_TESTS:%=$(TG)/$(1)/tests/%.elf) FORCE
-	$$(call fl_wrap,sh tools/run-suite.sh -j 2 -w "sh tools/target-qemu.sh $(TG_MACHINE_$(1)) $(TG_TIMEOUT)" $(TG)/$(1)/logs $(TG)/$(1) $(TG_TESTS:%=$(TG)/$(1)/tests/%.elf))
+$(FL)/t/target-$(1): $(TG_TESTS_$(1):%=$(TG)/$(1)/tests/%.elf) FORCE
+	$$(call fl_wrap,sh tools/run-suite.sh -j 2 -w "sh tools/target-qemu.sh $(TG_MACHINE_$(1)) $(TG_TIMEOUT)" $(TG)/$(1)/logs $(TG)/$(1) $(TG_TESTS_$(1):%=$(TG)/$(1)/tests/%.elf))
 endef
 $(foreach b,$(TG_BOARDS),$(eval $(call tg_board,$(b))))
 
 # the digest of key results: the same program on the host and each board
 $(TG)/host/digest: sim/target/digest.c $(B)/libnadir.a
 	@mkdir -p $(@D)
-	$(CC) $(NADIR_CFLAGS) $< $(B)/libnadir.a $(LDFLAGS) -lm -o $@
+	$(CC) $(NADIR_CFLAGS) -Ibench $< $(B)/libnadir.a $(LDFLAGS) -lm -o $@
 $(FL)/t/target-digest: $(TG)/host/digest $(TG_BOARDS:%=$(TG)/%/sim/digest.elf) FORCE
 	$(call fl_wrap,sh tools/target-digest.sh $(TG))
 
@@ -79,6 +89,42 @@ TG_SELF := pass check udf bus div0 hang stack
 $(FL)/t/target-runner: $(TG_SELF:%=$(TG)/m7/self/%.elf) FORCE
 	$(call fl_wrap,sh tools/target-selftest.sh $(TG)/m7/self)
 
-target-images: $(foreach b,$(TG_BOARDS),$(TG_TESTS:%=$(TG)/$(b)/tests/%.elf))
-target-test: $(FL)/t/target-m7 $(FL)/t/target-m4f $(FL)/t/target-digest $(FL)/t/target-runner
+target-images: $(foreach b,$(TG_BOARDS),$(FL_CORE_TNAMES:%=$(TG)/$(b)/tests/%.elf))
+target-test: $(FL)/t/target-m7 $(FL)/t/target-m4f $(FL)/t/target-digest $(FL)/t/target-runner \
+             $(FL)/t/target-loop
 	@sh tools/run-suite.sh $(TG)/logs $(TG) $^
+
+# the 10 Hz flight loop: on the Cortex-M7 board and, for comparison, on
+# the host (sim/target/loop.c with -DLOOP_HOST)
+TG_LOOP_DEP := sim/target/loop.c bench/scene.h src/fsw/wheel_model.c src/fsw/wheel_model.h \
+               src/fsw/wheel_if.h
+define tg_loop
+$(TG)/$(1)/sim/loop.elf: $(TG_LOOP_DEP) $(TG)/$(1)/obj/bsp.o $(TG)/$(1)/libnadir.a
+	@mkdir -p $$(@D)
+	$(FL_ARM_CC) $(call TG_CFLAGS,$(1)) -Isim/target/mps2 -Ibench -Isrc/fsw $(DEPFLAGS) \
+	    sim/target/loop.c src/fsw/wheel_model.c $(TG)/$(1)/obj/bsp.o $(TG)/$(1)/libnadir.a \
+	    $(call TG_LDFLAGS,$(1)) -lm -o $$@
+endef
+$(foreach b,$(TG_BOARDS),$(eval $(call tg_loop,$(b))))
+$(TG)/host/loop: $(TG_LOOP_DEP) $(B)/libnadir.a
+	@mkdir -p $(@D)
+	$(CC) $(NADIR_CFLAGS) -DLOOP_HOST -Ibench -Isrc/fsw sim/target/loop.c \
+	    src/fsw/wheel_model.c $(B)/libnadir.a $(LDFLAGS) -lm -o $@
+$(FL)/t/target-loop: $(TG)/m7/sim/loop.elf $(TG)/host/loop FORCE
+	$(call fl_wrap,sh tools/target-loop.sh $(TG))
+
+# the benchmark: each board under -icount shift=0, then the report
+# (tools/target-bench-report.py: the tables of docs/performance.md and
+# docs/flight-readiness.md)
+bench-target: $(TG_BOARDS:%=$(TG)/%/sim/bench.elf) $(TG_BOARDS:%=$(TG)/%/sim/loop.elf) \
+              $(TG_BOARDS:%=$(TG)/%/libnadir.a)
+	@mkdir -p $(TG)/bench
+	sh tools/target-qemu.sh $(TG_MACHINE_m7) 1800 $(TG)/m7/sim/bench.elf \
+	    -icount shift=0,sleep=off >$(TG)/bench/m7.txt 2>&1
+	sh tools/target-qemu.sh $(TG_MACHINE_m4f) 3600 $(TG)/m4f/sim/bench.elf \
+	    -icount shift=0,sleep=off >$(TG)/bench/m4f.txt 2>&1
+	sh tools/target-qemu.sh $(TG_MACHINE_m7) 1800 $(TG)/m7/sim/loop.elf \
+	    -icount shift=0,sleep=off >$(TG)/bench/loop-m7.txt 2>&1
+	sh tools/target-qemu.sh $(TG_MACHINE_m4f) 3600 $(TG)/m4f/sim/loop.elf \
+	    -icount shift=0,sleep=off >$(TG)/bench/loop-m4f.txt 2>&1 || true
+	@$(PYTHON) tools/target-bench-report.py $(TG) | tee $(TG)/bench/report.md

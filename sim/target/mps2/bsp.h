@@ -53,6 +53,11 @@ void nadir_bsp_wait_period(uint32_t period);
  *  longer holds NADIR_BSP_PAINT, counted from its low end. */
 size_t nadir_bsp_stack_used(void);
 
+/** Paints the stack again below the caller's frame (64 bytes under the
+ *  stack pointer) and returns the bytes in use above that point: the
+ *  depth of what is called after it is nadir_bsp_stack_used() minus it. */
+size_t nadir_bsp_stack_repaint(void);
+
 /** Size of the stack region, bytes (linker script STACK_SIZE). */
 size_t nadir_bsp_stack_size(void);
 

@@ -170,11 +170,13 @@ uint64_t nadir_bsp_ticks(void)
         v = REG(SYST_CVR);
         p1 = g_periods;
     } while (p0 != p1);
-    /* a wrap not yet taken (the interrupt pending): VAL reloaded already */
-    if ((REG(SCB_ICSR) & (1u << 26)) != 0u && v > g_reload / 2u) {
+    /* VAL counts reload-1 .. 0; the period ends (and the interrupt
+     * pends) when it reaches 0, and it reloads on the next tick.  A wrap
+     * whose interrupt is still pending has not been counted yet. */
+    if ((REG(SCB_ICSR) & (1u << 26)) != 0u && (v == 0u || v > g_reload / 2u)) {
         p0++;
     }
-    return (uint64_t)p0 * g_reload + (uint64_t)(g_reload - 1u - v);
+    return (uint64_t)p0 * g_reload + (uint64_t)(v == 0u ? 0u : g_reload - v);
 }
 
 uint32_t nadir_bsp_periods(void)
@@ -197,6 +199,17 @@ size_t nadir_bsp_stack_used(void)
         p++;
     }
     return (size_t)((const char *)__stack_top__ - (const char *)p);
+}
+
+size_t nadir_bsp_stack_repaint(void)
+{
+    uint32_t *p;
+    uint32_t sp;
+    __asm__ volatile("mov %0, sp" : "=r"(sp));
+    for (p = __stack_limit__; (uintptr_t)p < sp - 64u; p++) {
+        *p = NADIR_BSP_PAINT;
+    }
+    return (size_t)((uintptr_t)__stack_top__ - sp);
 }
 
 size_t nadir_bsp_stack_size(void)
