@@ -42,7 +42,10 @@ static nadir_prop_t g_p;
 static nadir_state_t g_s;
 static nadir_wheel_model_t g_wm;
 #ifndef LOOP_HOST
-static uint32_t g_cycle_insn[MAX_CYCLES];
+/* cycles by their length in SysTick ticks (the clock's resolution): the
+ * median without keeping every cycle; longer ones count in the last bin */
+#define HIST_TICKS 16384u
+static uint16_t g_hist[HIST_TICKS];
 #endif
 
 static unsigned long g_pass, g_fail;
@@ -57,10 +60,16 @@ static void check(int ok, const char *what)
 }
 
 #ifndef LOOP_HOST
-static int cmp_u32(const void *a, const void *b)
+static uint32_t hist_median_insn(uint32_t n)
 {
-    uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
-    return (x > y) - (x < y);
+    uint32_t b, seen = 0;
+    for (b = 0; b < HIST_TICKS; b++) {       /* bound: HIST_TICKS */
+        seen += g_hist[b];
+        if (seen > n / 2u) {
+            break;
+        }
+    }
+    return b * NADIR_BSP_INSN_PER_TICK;
 }
 #endif
 
@@ -159,9 +168,9 @@ int main(void)
         }
 #ifndef LOOP_HOST
         c1 = nadir_bsp_ticks();
-        g_cycle_insn[k] = (uint32_t)((c1 - c0) * NADIR_BSP_INSN_PER_TICK);
-        if (g_cycle_insn[k] > worst) {
-            worst = g_cycle_insn[k];
+        g_hist[c1 - c0 < HIST_TICKS ? (size_t)(c1 - c0) : HIST_TICKS - 1u]++;
+        if ((uint32_t)((c1 - c0) * NADIR_BSP_INSN_PER_TICK) > worst) {
+            worst = (uint32_t)((c1 - c0) * NADIR_BSP_INSN_PER_TICK);
         }
         if (nadir_bsp_periods() != period) {
             overruns++;
@@ -198,10 +207,9 @@ int main(void)
            (unsigned)ncycles, errors, settle_s, sqrt(sum2 / (double)nsteady), emax, wmin,
            wmax, nadir_vec3_norm(g_s.pos[NADIR_FRAME_ICRF].r_m));
 #ifndef LOOP_HOST
-    qsort(g_cycle_insn, ncycles, sizeof g_cycle_insn[0], cmp_u32);
     printf("C board=%s overruns=%lu median_cycle_insn=%lu max_cycle_insn=%lu "
            "budget_insn=%lu stack_used=%u stack_size=%u cycle_stack=%u\n",
-           nadir_bsp_cpu(), overruns, (unsigned long)g_cycle_insn[ncycles / 2],
+           nadir_bsp_cpu(), overruns, (unsigned long)hist_median_insn(ncycles),
            (unsigned long)worst,
            (unsigned long)(NADIR_BSP_CPU_HZ / LOOP_HZ),
            (unsigned)nadir_bsp_stack_used(), (unsigned)nadir_bsp_stack_size(),
