@@ -50,7 +50,8 @@ FL_CORE_TNAMES := $(FL_CORE_TESTS:tests/%.c=%)
 FL_CLI_SH := $(wildcard tests/test_cli*.sh)
 # Our C code for cppcheck: the core, the CLI and, when they are there, the
 # LCM bridge, the flight module, the CAN bus and the simulators.
-FL_OUR_DIRS := $(wildcard src/core src/cli src/lcm src/fsw src/can sim/rw_emu sim/ctrl sim/run)
+FL_OUR_DIRS := $(wildcard src/core src/cli src/lcm src/fsw src/can sim/rw_emu sim/ctrl sim/run \
+                             sim/target)
 
 # A nested make (a sanitizer or cross build of the same tree) adds nothing.
 ifeq ($(FL_NESTED),)

@@ -103,7 +103,7 @@ $(TG)/$(1)/sim/loop.elf: $(TG_LOOP_DEP) $(TG)/$(1)/obj/bsp.o $(TG)/$(1)/libnadir
 	@mkdir -p $$(@D)
 	$(FL_ARM_CC) $(call TG_CFLAGS,$(1)) -Isim/target/mps2 -Ibench -Isrc/fsw $(DEPFLAGS) \
 	    sim/target/loop.c src/fsw/wheel_model.c $(TG)/$(1)/obj/bsp.o $(TG)/$(1)/libnadir.a \
-	    $(call TG_LDFLAGS,$(1)) -lm -o $$@
+	    $(call TG_LDFLAGS,$(1)) -Wl,-Map=$$@.map -lm -o $$@
 endef
 $(foreach b,$(TG_BOARDS),$(eval $(call tg_loop,$(b))))
 $(TG)/host/loop: $(TG_LOOP_DEP) $(B)/libnadir.a
@@ -128,3 +128,22 @@ bench-target: $(TG_BOARDS:%=$(TG)/%/sim/bench.elf) $(TG_BOARDS:%=$(TG)/%/sim/loo
 	sh tools/target-qemu.sh $(TG_MACHINE_m4f) 3600 $(TG)/m4f/sim/loop.elf \
 	    -icount shift=0,sleep=off >$(TG)/bench/loop-m4f.txt 2>&1 || true
 	@$(PYTHON) tools/target-bench-report.py $(TG) | tee $(TG)/bench/report.md
+
+# where the time goes: one configuration alone (TG_PROFILE_CFG, the index
+# of sim/target/bench.c's list; 2 = attitude+wheels+torques), its steps
+# profiled by function from qemu's log of executed blocks
+# (tools/target-profile.py)
+TG_PROFILE_CFG ?= 2
+TG_PROFILE_BOARD ?= m4f
+$(TG)/%/sim/profile.elf: sim/target/bench.c bench/scene.h $(TG)/%/obj/bsp.o $(TG)/%/libnadir.a
+	@mkdir -p $(@D)
+	$(FL_ARM_CC) $(call TG_CFLAGS,$*) -Isim/target/mps2 -Ibench -DBENCH_ONLY=$(TG_PROFILE_CFG) \
+	    -DBENCH_PARTS=0 -DBENCH_LONG=0 -DBENCH_STEPS=100 -DBENCH_WARMUP=0 $< \
+	    $(TG)/$*/obj/bsp.o $(TG)/$*/libnadir.a $(call TG_LDFLAGS,$*) -lm -o $@
+.PHONY: profile-target
+profile-target: $(TG)/$(TG_PROFILE_BOARD)/sim/profile.elf
+	@mkdir -p $(TG)/bench
+	timeout 1800 $(QEMU_ARM) -M $(TG_MACHINE_$(TG_PROFILE_BOARD)) -nographic -monitor none \
+	    -serial none -semihosting-config enable=on,target=native -icount shift=0,sleep=off \
+	    -d in_asm,exec,nochain -kernel $< 2>&1 >/dev/null </dev/null \
+	    | $(PYTHON) tools/target-profile.py $< | tee $(TG)/bench/profile-$(TG_PROFILE_BOARD).txt

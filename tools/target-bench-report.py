@@ -60,6 +60,41 @@ def sizes(elf):
     ram = sec.get(".data", 0) + sec.get(".bss", 0)
     return flash, ram
 
+def core_in_image(mapfile):
+    """Bytes the image's link map places from libnadir.a: code and
+    constants (flash), data and bss (RAM)."""
+    flash = ram = 0
+    try:
+        lines = open(mapfile, encoding="utf-8", errors="replace").read().splitlines()
+    except OSError:
+        return None
+    sec = None
+    for i, line in enumerate(lines):
+        p = line.split()
+        if not p:
+            continue
+        if line.startswith(" .") and len(p) == 1 and i + 1 < len(lines):
+            sec = p[0]        # a long section name: its figures on the next line
+            continue
+        if line.startswith(" ."):
+            sec = p[0]
+            rest = p[1:]
+        elif sec is not None and line.startswith("  ") and len(p) >= 3 and p[0].startswith("0x"):
+            rest = p
+        else:
+            continue
+        if len(rest) >= 3 and rest[0].startswith("0x") and "libnadir.a(" in rest[2]:
+            n = int(rest[1], 16)
+            if sec.startswith((".text", ".rodata")):
+                flash += n
+            elif sec.startswith(".data"):
+                flash += n
+                ram += n
+            elif sec.startswith(".bss"):
+                ram += n
+        sec = None if line.startswith("  ") else sec
+    return flash, ram
+
 def lib_sizes(lib):
     try:
         out = subprocess.run(["arm-none-eabi-size", "-t", lib], capture_output=True,
@@ -124,29 +159,33 @@ def main():
         print("| %s | %d | %d | %.1f |" % (k, x, y, y / x if x else float("nan")))
     print("\n### The 10 Hz loop, one orbit (`sim/target/loop.c`)\n")
     print("| board | cycles | overruns | median cycle | worst cycle | share at f, worst | "
-          "stack of a cycle (painted) | stack of the image |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+          "stack of a cycle (painted) | stack of nadir_prop_start (painted) | "
+          "stack of the image |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for b, name, f in BOARDS:
         c = [kv for t, kv in loop[b] if t == "C"]
         s = [kv for t, kv in loop[b] if t == "S"]
         if not c or not s:
-            print("| %s | (no run) | | | | | | |" % name)
+            print("| %s | (no run) | | | | | | | |" % name)
             continue
         c, s = c[-1], s[-1]
-        print("| %s | %s | %s | %s | %s | %.2f %% | %s B | %s B |" % (
+        print("| %s | %s | %s | %s | %s | %.2f %% | %s B | %s B | %s B |" % (
             name, s["cycles"], c["overruns"], c["median_cycle_insn"], c["max_cycle_insn"],
-            share(c["max_cycle_insn"], f), c["cycle_stack"], c["stack_used"]))
+            share(c["max_cycle_insn"], f), c["cycle_stack"], c.get("start_stack", "-"),
+            c["stack_used"]))
     print("\n### Memory on target (bytes)\n")
-    print("| board | libnadir.a text+rodata / data / bss | loop image flash / RAM "
-          "(.data + .bss) | bench image flash / RAM |")
-    print("|---|---:|---:|---:|")
+    print("| board | libnadir.a, all of it: text+rodata / data / bss | the core linked "
+          "into the loop: flash / RAM | loop image flash / RAM (.data + .bss) | "
+          "bench image flash / RAM |")
+    print("|---|---:|---:|---:|---:|")
     for b, name, _f in BOARDS:
         lib = lib_sizes(os.path.join(d, b, "libnadir.a"))
         lo = sizes(os.path.join(d, b, "sim", "loop.elf"))
         be = sizes(os.path.join(d, b, "sim", "bench.elf"))
-        print("| %s | %s | %s | %s |" % (
-            name, "%d / %d / %d" % lib if lib else "-", "%d / %d" % lo if lo else "-",
-            "%d / %d" % be if be else "-"))
+        co = core_in_image(os.path.join(d, b, "sim", "loop.elf.map"))
+        print("| %s | %s | %s | %s | %s |" % (
+            name, "%d / %d / %d" % lib if lib else "-", "%d / %d" % co if co else "-",
+            "%d / %d" % lo if lo else "-", "%d / %d" % be if be else "-"))
     return 0
 
 if __name__ == "__main__":

@@ -17,6 +17,10 @@
  * lines: instructions per call of the main parts of a step and of the
  * double-precision arithmetic, which on the Cortex-M4F runs in software.
  * Last: the stack ever used (painted stack), "M stack_used=".
+ *
+ * Built with -DBENCH_ONLY=I -DBENCH_PARTS=0 -DBENCH_LONG=0 (and fewer
+ * steps) it runs one configuration alone: the image that
+ * tools/target-profile.py profiles by function from qemu's execution log.
  */
 #include <math.h>
 #include <stdio.h>
@@ -35,6 +39,13 @@
 #ifndef BENCH_LONG
 #define BENCH_LONG 36000
 #endif
+#ifndef BENCH_PARTS
+#define BENCH_PARTS 1
+#endif
+/* BENCH_ONLY=i: only the i-th configuration (the profile build) */
+#ifndef BENCH_ONLY
+#define BENCH_ONLY (-1)
+#endif
 #define DT_S 0.1
 
 typedef struct {
@@ -48,6 +59,17 @@ static nadir_state_t g_s, g_before;
 static uint32_t g_insn[BENCH_STEPS];
 static uint64_t g_overhead;
 static const char *g_board;
+
+/* the profile build: the steps between two marks (tools/target-profile.py) */
+static volatile uint32_t g_mark;
+static __attribute__((noinline)) void bench_mark_begin(void)
+{
+    g_mark++;
+}
+static __attribute__((noinline)) void bench_mark_end(void)
+{
+    g_mark += 2u;       /* not the same code as the begin mark (no folding) */
+}
 
 static uint64_t insn_now(void)
 {
@@ -107,9 +129,15 @@ static int one_step(const cfg_t *c, const nadir_env_t *env, uint64_t *insn)
     nadir_status_t st;
     (void)scene_control(&g_p, &g_s, &cmd);
     g_before = g_s;
+    if (BENCH_ONLY >= 0) {
+        bench_mark_begin();
+    }
     t0 = insn_now();
     st = nadir_prop_step(&g_p, &g_s, c->env_fixed ? env : NULL, &cmd, DT_S);
     t1 = insn_now();
+    if (BENCH_ONLY >= 0) {
+        bench_mark_end();
+    }
     *insn = t1 - t0 > g_overhead ? t1 - t0 - g_overhead : 0u;
     return st < 0 ? -1 : 0;
 }
@@ -202,7 +230,7 @@ static int bench_long(const cfg_t *c)
                BENCH_LONG, kinds[i], n[i], (unsigned long)worst[i]);
     }
     printf("L board=%s cfg=%s steps=%d kind=all mean_insn=%lu\n", g_board, c->name,
-           BENCH_LONG, (unsigned long)(total / (uint64_t)BENCH_LONG));
+           BENCH_LONG, (unsigned long)(total / (uint64_t)(BENCH_LONG > 0 ? BENCH_LONG : 1)));
     return 0;
 }
 
@@ -307,11 +335,13 @@ int main(void)
     o.n_surfaces = 6;
     cfgs[n].name = "full"; cfgs[n].o = o; cfgs[n++].env_fixed = 0;
     for (i = 0; i < n; i++) {
-        if (bench_cfg(&cfgs[i]) != 0) {
+        if ((BENCH_ONLY < 0 || i == BENCH_ONLY) && bench_cfg(&cfgs[i]) != 0) {
             rc = 1;
         }
     }
-    parts();
+    if (BENCH_PARTS) {
+        parts();
+    }
     if (BENCH_LONG > 0 && bench_long(&cfgs[n - 1]) != 0) {
         rc = 1;
     }

@@ -12,6 +12,10 @@
  * in has ended before its work has; overruns are counted and printed, with
  * the instructions of the median and the worst cycle.
  *
+ * The painted stack: the depth of nadir_prop_start (the orbit integrator's
+ * start-up, the deepest path of the core) and of the cycles, each from a
+ * fresh paint below main's frame, against `make stack`'s static bound.
+ *
  * Output, last lines: "S key=value ..." (settling time, the steady pointing
  * error's RMS and maximum over the second half of the orbit, the wheel
  * speed range, the cycle statistics), then "N passed, N failed" over the
@@ -90,7 +94,7 @@ int main(void)
     uint64_t c0, c1;
     uint32_t worst = 0;
     unsigned long overruns = 0;
-    size_t in_use, cycle_stack;
+    size_t in_use, cycle_stack, start_stack;
 #endif
 
     memset(&o, 0, sizeof o);
@@ -113,11 +117,20 @@ int main(void)
         || nadir_prop_init(&g_p, &sc, &cfg) != NADIR_OK
         || nadir_time_from_mjd_utc(SCENE_MJD_UTC, &t0, NULL) != NADIR_OK
         || nadir_state_init(&g_s, &g_p, t0, r, v, q, w, ws) != NADIR_OK
-        || nadir_prop_start(&g_p, &g_s, LOOP_DT_S) != NADIR_OK
         || nadir_wheel_model_init(&g_wm, &sc) != 0) {
         printf("FAIL loop: set-up\n");
         return 1;
     }
+#ifndef LOOP_HOST
+    in_use = nadir_bsp_stack_repaint();
+#endif
+    if (nadir_prop_start(&g_p, &g_s, LOOP_DT_S) != NADIR_OK) {
+        printf("FAIL loop: nadir_prop_start\n");
+        return 1;
+    }
+#ifndef LOOP_HOST
+    start_stack = nadir_bsp_stack_used() - in_use;
+#endif
     wif = nadir_wheel_model_if(&g_wm);
 #ifndef LOOP_HOST
     if (nadir_bsp_clock_start(NADIR_BSP_CPU_HZ / LOOP_HZ) != 0) {
@@ -208,12 +221,12 @@ int main(void)
            wmax, nadir_vec3_norm(g_s.pos[NADIR_FRAME_ICRF].r_m));
 #ifndef LOOP_HOST
     printf("C board=%s overruns=%lu median_cycle_insn=%lu max_cycle_insn=%lu "
-           "budget_insn=%lu stack_used=%u stack_size=%u cycle_stack=%u\n",
+           "budget_insn=%lu stack_used=%u stack_size=%u cycle_stack=%u start_stack=%u\n",
            nadir_bsp_cpu(), overruns, (unsigned long)hist_median_insn(ncycles),
            (unsigned long)worst,
            (unsigned long)(NADIR_BSP_CPU_HZ / LOOP_HZ),
            (unsigned)nadir_bsp_stack_used(), (unsigned)nadir_bsp_stack_size(),
-           (unsigned)cycle_stack);
+           (unsigned)cycle_stack, (unsigned)start_stack);
     check(overruns == 0u, "no cycle overran its 100 ms period");
 #endif
     check(errors == 0u, "every step, command and poll succeeded");

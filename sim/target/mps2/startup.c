@@ -62,18 +62,15 @@ static void put(const char *s)
 
 static void put_hex(const char *name, uint32_t v)
 {
-    char b[24];
-    int i, n = 0;
-    while (name[n] != '\0' && n < 8) {
-        b[n] = name[n];
-        n++;
+    char b[11];
+    int i;
+    b[0] = '=';
+    for (i = 0; i < 8; i++) {
+        b[1 + i] = "0123456789abcdef"[(v >> (28 - 4 * i)) & 0xFu];
     }
-    b[n++] = '=';
-    for (i = 7; i >= 0; i--) {
-        b[n++] = "0123456789abcdef"[(v >> (4 * i)) & 0xFu];
-    }
-    b[n++] = ' ';
-    b[n] = '\0';
+    b[9] = ' ';
+    b[10] = '\0';
+    put(name);
     put(b);
 }
 
@@ -92,8 +89,6 @@ void _exit(int code);
 void _exit(int code)
 {
     nadir_bsp_exit(code);
-    for (;;) {
-    }
 }
 
 /* ---- faults ------------------------------------------------------ */
@@ -192,29 +187,31 @@ void nadir_bsp_wait_period(uint32_t period)
 }
 
 /* ---- stack -------------------------------------------------------- */
+/* The linker's symbols are addresses of different objects to C: the
+ * regions between them are walked as integers. */
 size_t nadir_bsp_stack_used(void)
 {
-    const uint32_t *p = __stack_limit__;
-    while (p < __stack_top__ && *p == NADIR_BSP_PAINT) {
-        p++;
+    uintptr_t a = (uintptr_t)__stack_limit__, top = (uintptr_t)__stack_top__;
+    while (a < top && REG(a) == NADIR_BSP_PAINT) {   /* bound: the stack */
+        a += 4u;
     }
-    return (size_t)((const char *)__stack_top__ - (const char *)p);
+    return (size_t)(top - a);
 }
 
 size_t nadir_bsp_stack_repaint(void)
 {
-    uint32_t *p;
+    uintptr_t a;
     uint32_t sp;
     __asm__ volatile("mov %0, sp" : "=r"(sp));
-    for (p = __stack_limit__; (uintptr_t)p < sp - 64u; p++) {
-        *p = NADIR_BSP_PAINT;
+    for (a = (uintptr_t)__stack_limit__; a < sp - 64u; a += 4u) {
+        REG(a) = NADIR_BSP_PAINT;
     }
     return (size_t)((uintptr_t)__stack_top__ - sp);
 }
 
 size_t nadir_bsp_stack_size(void)
 {
-    return (size_t)((const char *)__stack_top__ - (const char *)__stack_limit__);
+    return (size_t)((uintptr_t)__stack_top__ - (uintptr_t)__stack_limit__);
 }
 
 const char *nadir_bsp_cpu(void)
@@ -226,22 +223,20 @@ const char *nadir_bsp_cpu(void)
 /* ---- reset -------------------------------------------------------- */
 void nadir_bsp_reset(void)
 {
-    uint32_t *d = __data_start__;
-    const uint32_t *s = __data_load__;
-    uint32_t *p;
+    uintptr_t d = (uintptr_t)__data_start__, s = (uintptr_t)__data_load__, a;
     uint32_t sp;
 
     REG(SCB_CPACR) |= 0xFu << 20;     /* CP10, CP11: full access */
     __asm__ volatile("dsb\n isb" ::: "memory");
-    while (d < __data_end__) {        /* bound: the size of .data */
-        *d++ = *s++;
+    for (; d < (uintptr_t)__data_end__; d += 4u, s += 4u) {  /* bound: .data */
+        REG(d) = REG(s);
     }
-    for (p = __bss_start__; p < __bss_end__; p++) {
-        *p = 0u;
+    for (a = (uintptr_t)__bss_start__; a < (uintptr_t)__bss_end__; a += 4u) {
+        REG(a) = 0u;
     }
     __asm__ volatile("mov %0, sp" : "=r"(sp));
-    for (p = __stack_limit__; (uintptr_t)p < sp - 64u; p++) {
-        *p = NADIR_BSP_PAINT;
+    for (a = (uintptr_t)__stack_limit__; a < sp - 64u; a += 4u) {
+        REG(a) = NADIR_BSP_PAINT;
     }
     /* the configurable faults to their own handlers; divide by zero traps */
     REG(SCB_SHCSR) |= (1u << 16) | (1u << 17) | (1u << 18);
