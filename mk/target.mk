@@ -9,6 +9,8 @@
 #   make bench-target  instructions per nadir_prop_step per board and
 #                      configuration (qemu -icount), the M4F's cost by part,
 #                      flash, RAM and painted stack ($(B)/target/bench/)
+#   make profile-target  instructions by function of one configuration's
+#                      steps (TG_PROFILE_BOARD=m4f|m7, TG_PROFILE_CFG)
 #
 # `make test` runs target-test (TEST_EXTRA).  The core is the same sources
 # built with mk/flight.mk's target flags (FL_M7, FL_M4F).
@@ -69,7 +71,7 @@ $(TG)/$(1)/sim/%.elf: sim/target/%.c $(wildcard sim/target/*.h bench/scene.h) \
 	$(FL_ARM_CC) $(call TG_CFLAGS,$(1)) -Isim/target/mps2 -Isim/target -Ibench $(DEPFLAGS) \
 	    $$< $(TG)/$(1)/obj/bsp.o $(TG)/$(1)/libnadir.a $(call TG_LDFLAGS,$(1)) -lm -o $$@
 $(FL)/t/target-$(1): $(TG_TESTS_$(1):%=$(TG)/$(1)/tests/%.elf) FORCE
-	$$(call fl_wrap,sh tools/run-suite.sh -j 2 -w "sh tools/target-qemu.sh $(TG_MACHINE_$(1)) $(TG_TIMEOUT)" $(TG)/$(1)/logs $(TG)/$(1) $(TG_TESTS_$(1):%=$(TG)/$(1)/tests/%.elf))
+	$$(call fl_wrap,env -u RUN_SUITE_ONE sh tools/run-suite.sh -j 2 -w "sh tools/target-qemu.sh $(TG_MACHINE_$(1)) $(TG_TIMEOUT)" $(TG)/$(1)/logs $(TG)/$(1) $(TG_TESTS_$(1):%=$(TG)/$(1)/tests/%.elf))
 endef
 $(foreach b,$(TG_BOARDS),$(eval $(call tg_board,$(b))))
 
