@@ -82,14 +82,18 @@ $(TG)/host/digest: sim/target/digest.c $(B)/libnadir.a
 $(FL)/t/target-digest: $(TG)/host/digest $(TG_BOARDS:%=$(TG)/%/sim/digest.elf) FORCE
 	$(call fl_wrap,sh tools/target-digest.sh $(TG))
 
-# the runner's own promises: a fault, a hang and a failed check each fail
-$(TG)/m7/self/%.elf: sim/target/selftest.c $(TG)/m7/obj/bsp.o
-	@mkdir -p $(@D)
-	$(FL_ARM_CC) $(call TG_CFLAGS,m7) -Isim/target/mps2 -Itests -DSELFTEST_$* $< \
-	    $(TG)/m7/obj/bsp.o $(call TG_LDFLAGS,m7) -lm -o $@
-TG_SELF := pass check udf bus div0 hang stack
-$(FL)/t/target-runner: $(TG_SELF:%=$(TG)/m7/self/%.elf) FORCE
-	$(call fl_wrap,sh tools/target-selftest.sh $(TG)/m7/self)
+# the runner's own promises, on each board: a failed check, a fault, a
+# stack overflow and a hang each fail the run
+TG_SELF := pass check udf bus div0 overflow hang stack
+define tg_self
+$(TG)/$(1)/self/%.elf: sim/target/selftest.c tests/harness.h $(TG)/$(1)/obj/bsp.o
+	@mkdir -p $$(@D)
+	$(FL_ARM_CC) $(call TG_CFLAGS,$(1)) -Isim/target/mps2 -Itests -DSELFTEST_$$* $$< \
+	    $(TG)/$(1)/obj/bsp.o $(call TG_LDFLAGS,$(1)) -lm -o $$@
+endef
+$(foreach b,$(TG_BOARDS),$(eval $(call tg_self,$(b))))
+$(FL)/t/target-runner: $(foreach b,$(TG_BOARDS),$(TG_SELF:%=$(TG)/$(b)/self/%.elf)) FORCE
+	$(call fl_wrap,sh tools/target-selftest.sh $(TG_MACHINE_m7) $(TG)/m7/self $(TG_MACHINE_m4f) $(TG)/m4f/self)
 
 target-images: $(foreach b,$(TG_BOARDS),$(FL_CORE_TNAMES:%=$(TG)/$(b)/tests/%.elf))
 target-test: $(FL)/t/target-m7 $(FL)/t/target-m4f $(FL)/t/target-digest $(FL)/t/target-runner \

@@ -8,6 +8,9 @@
  *   SELFTEST_bus    a load from an address with no memory: BusFault, 133
  *   SELFTEST_div0   an integer division by zero (CCR.DIV_0_TRP): 134
  *   SELFTEST_hang   a loop that never ends: killed by the runner's timeout
+ *   SELFTEST_overflow  a frame larger than the stack, written from its top
+ *                   down: the MPU's guard below the stack stops it,
+ *                   MemManage, 132
  *   SELFTEST_stack  a frame of a known size: the painted-stack reading
  *                   covers it and not much more
  */
@@ -18,6 +21,18 @@
 #include "harness.h"
 
 static volatile uint32_t g_sink;
+
+#if defined(SELFTEST_overflow)
+static __attribute__((noinline)) void overflow(size_t n)
+{
+    volatile uint8_t big[300000];
+    size_t i;
+    for (i = n; i > 0u; i--) {
+        big[i - 1u] = (uint8_t)i;
+    }
+    g_sink = big[0];
+}
+#endif
 
 #if defined(SELFTEST_stack)
 static __attribute__((noinline)) void deep(size_t n)
@@ -53,6 +68,8 @@ int main(void)
     for (;;) {
         g_sink++;
     }
+#elif defined(SELFTEST_overflow)
+    overflow(300000u);
 #elif defined(SELFTEST_stack)
     deep(16384);
     {

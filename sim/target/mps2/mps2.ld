@@ -4,9 +4,10 @@
  * RAM at 0x20000000, 4 MiB each.  The vector table first, then the code and
  * constants; .data is linked in RAM with its image in the code memory and
  * copied by the start-up code (startup.c), .bss zeroed there.  Above .bss
- * the heap newlib's stdio may take (semihosting buffers), then the stack
- * at the top of RAM: STACK_SIZE bytes, painted at reset so that the
- * deepest use can be read back (nadir_bsp_stack_used).
+ * the heap newlib's stdio may take (semihosting buffers), the fault
+ * handler's stack, then the stack at the top of RAM: STACK_SIZE bytes,
+ * the lowest 256 of them a guard the MPU closes, the rest painted at reset
+ * so that the deepest use can be read back (nadir_bsp_stack_used).
  */
 MEMORY
 {
@@ -83,14 +84,25 @@ SECTIONS
         . = . + HEAP_MIN;
     } > RAM
 
+    /* the fault handler's own stack: it reports a stack overflow too */
+    .fault_stack ORIGIN(RAM) + LENGTH(RAM) - STACK_SIZE - 0x400 (NOLOAD) : {
+        __fault_stack_limit__ = .;
+        . = . + 0x400;
+        __fault_stack_top__ = .;
+    } > RAM
+    /* the lowest 256 bytes of the stack are a guard: the MPU forbids
+     * every access there, so an overflow faults instead of writing on */
     .stack ORIGIN(RAM) + LENGTH(RAM) - STACK_SIZE (NOLOAD) : {
+        __stack_guard__ = .;
+        . = . + 0x100;
         __stack_limit__ = .;
-        . = . + STACK_SIZE;
+        . = __stack_guard__ + STACK_SIZE;
         __stack_top__ = .;
     } > RAM
-    __heap_end__ = __stack_limit__;
+    __heap_end__ = __fault_stack_limit__;
 
-    ASSERT(__end__ + HEAP_MIN <= __stack_limit__, "RAM overflow: .data + .bss + heap + stack")
+    ASSERT(__end__ + HEAP_MIN <= __fault_stack_limit__, "RAM overflow: .data + .bss + heap + stack")
+    ASSERT((__stack_guard__ & 0xFF) == 0, "the stack guard must be 256-byte aligned")
 
     /DISCARD/ : { *(.note.GNU-stack) }
 }

@@ -5,7 +5,8 @@
  * CCR 0xE000ED14, SHCSR 0xE000ED24, CFSR 0xE000ED28, HFSR 0xE000ED2C,
  * MMFAR 0xE000ED34, BFAR 0xE000ED38, CPACR 0xE000ED88) and B3.3 (SysTick
  * 0xE000E010..); semihosting: ARM "Semihosting for AArch32 and AArch64",
- * version 2 (SYS_WRITE0 0x04, SYS_EXIT_EXTENDED 0x20).
+ * version 2 (SYS_WRITE0 0x04, SYS_EXIT_EXTENDED 0x20); MPU: B3.5 (PMSAv7,
+ * MPU_TYPE 0xE000ED90 .. MPU_RASR 0xE000EDA0).
  */
 #include "bsp.h"
 
@@ -23,13 +24,19 @@
 #define SCB_MMFAR 0xE000ED34u
 #define SCB_BFAR 0xE000ED38u
 #define SCB_CPACR 0xE000ED88u
+#define MPU_TYPE 0xE000ED90u
+#define MPU_CTRL 0xE000ED94u
+#define MPU_RNR 0xE000ED98u
+#define MPU_RBAR 0xE000ED9Cu
+#define MPU_RASR 0xE000EDA0u
 #define SYST_CSR 0xE000E010u
 #define SYST_RVR 0xE000E014u
 #define SYST_CVR 0xE000E018u
 
 extern uint32_t __data_start__[], __data_end__[], __data_load__[];
 extern uint32_t __bss_start__[], __bss_end__[];
-extern uint32_t __stack_limit__[], __stack_top__[];
+extern uint32_t __stack_limit__[], __stack_top__[], __stack_guard__[];
+extern uint32_t __fault_stack_top__[];
 
 int main(void);
 void initialise_monitor_handles(void);
@@ -92,7 +99,8 @@ void _exit(int code)
 }
 
 /* ---- faults ------------------------------------------------------ */
-/* The frame the processor stacked (MSP or PSP per EXC_RETURN bit 2). */
+/* The frame the processor stacked (MSP or PSP per EXC_RETURN bit 2); the
+ * report runs on a stack of its own, so that it works after an overflow. */
 __attribute__((naked)) void nadir_bsp_fault_entry(void)
 {
     __asm__ volatile(
@@ -101,6 +109,8 @@ __attribute__((naked)) void nadir_bsp_fault_entry(void)
         "mrseq r0, msp\n"
         "mrsne r0, psp\n"
         "mrs r1, ipsr\n"
+        "ldr r2, =__fault_stack_top__\n"
+        "mov sp, r2\n"
         "b nadir_bsp_fault\n");
 }
 
@@ -113,6 +123,18 @@ void nadir_bsp_fault(const uint32_t *frame, uint32_t ipsr)
     put(n < 7u ? names[n] : "unexpected exception");
     put_hex(" ipsr", n);
     put("\n");
+    /* a frame outside the stack (an overflow went through the guard) is
+     * not read: only the fault status says what happened */
+    if ((uintptr_t)frame < (uintptr_t)__stack_limit__
+        || (uintptr_t)frame > (uintptr_t)__stack_top__ - 32u) {
+        put("stack overflow: the stack pointer is below the stack\n");
+        put_hex("CFSR", REG(SCB_CFSR));
+        put_hex("HFSR", REG(SCB_HFSR));
+        put_hex("MMFAR", REG(SCB_MMFAR));
+        put_hex("BFAR", REG(SCB_BFAR));
+        put("\n");
+        nadir_bsp_exit((int)(128u + n));
+    }
     put_hex("r0", frame[0]);
     put_hex("r1", frame[1]);
     put_hex("r2", frame[2]);
@@ -237,6 +259,14 @@ void nadir_bsp_reset(void)
     __asm__ volatile("mov %0, sp" : "=r"(sp));
     for (a = (uintptr_t)__stack_limit__; a < sp - 64u; a += 4u) {
         REG(a) = NADIR_BSP_PAINT;
+    }
+    /* the stack guard: region 0, 256 bytes, no access, never executed;
+     * the default memory map elsewhere (PRIVDEFENA) */
+    if (((REG(MPU_TYPE) >> 8) & 0xFFu) != 0u) {
+        REG(MPU_RNR) = 0u;
+        REG(MPU_RBAR) = (uint32_t)(uintptr_t)__stack_guard__;
+        REG(MPU_RASR) = (1u << 28) | (7u << 1) | 1u;    /* XN, 2^8 bytes, on */
+        REG(MPU_CTRL) = (1u << 2) | 1u;
     }
     /* the configurable faults to their own handlers; divide by zero traps */
     REG(SCB_SHCSR) |= (1u << 16) | (1u << 17) | (1u << 18);
