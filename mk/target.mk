@@ -4,8 +4,10 @@
 # with the project's own board support (sim/target/mps2; docs/target.md).
 #
 #   make target-test   the core's unit tests on both boards, the digest of
-#                      key results against the host's, and the fault and
-#                      timeout checks of the runner; "N passed, N failed"
+#                      key results against the host's, the fault, overflow
+#                      and timeout checks of the runner, and one orbit of
+#                      the 10 Hz loop on the M7 against the host's; ends
+#                      with "N passed, N failed"
 #   make bench-target  instructions per nadir_prop_step per board and
 #                      configuration (qemu -icount), the M4F's cost by part,
 #                      flash, RAM and painted stack ($(B)/target/bench/)
