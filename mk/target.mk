@@ -41,7 +41,7 @@ TG_LDFLAGS = $(TG_FLAGS_$(1)) --specs=rdimon.specs -nostartfiles -T sim/target/m
 # (its 4 x 86 400 one-day invariant runs take more than 5 minutes there;
 # the digest runs every configuration of the step instead) and on the M4F
 # the tests that end within a minute.  TG_FULL=1 runs every test on both
-# boards (about an hour).
+# boards (the M7's test_prop: 18 minutes here; the M4F's: hours).
 TG_SLOW_m7 := test_prop
 TG_SLOW_m4f := test_gravity test_orbit test_prop
 TG_TESTS_m7 := $(if $(TG_FULL),$(FL_CORE_TNAMES),$(filter-out $(TG_SLOW_m7),$(FL_CORE_TNAMES)))
