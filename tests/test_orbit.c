@@ -427,7 +427,7 @@ static void test_env_between_nodes(void)
             return;
         }
         if (k % 7 == 0) {
-            nadir_orbit_envpt_t a, b;
+            nadir_orbit_torque_env_t a, b;
             nadir_orbit_mem_t direct = s.orbit;
             double d[3];
             direct.valid = 0;         /* the models at this point */

@@ -1,6 +1,7 @@
 /*
- * orbit.c - the orbit's forces and its Gauss-Jackson integrator
- * (nadir/orbit.h, orbit_impl.h).
+ * orbit.c - the orbit's Gauss-Jackson integrator (orbit_impl.h); its
+ * configuration, caches and forces are in orbit_cfg.c, orbit_cache.c and
+ * orbit_force.c.
  *
  * Integrator: 8th-order Gauss-Jackson for the position and the summed
  * Adams form for the velocity, fixed step, in PECE mode (two force
@@ -22,17 +23,13 @@
 #include <string.h>
 
 #include "body_impl.h"
+#include "compiler.h"
+#include "dopri5.h"
 #include "gj_coeffs.h"
-#include "nadir/earth.h"
-#include "nadir/envelope.h"
-#include "nadir/ephem.h"
 #include "nadir/vecmath.h"
 #include "gravity_impl.h"
-#include "series_impl.h"
 #include "vec_inline.h"
 
-#define NS_PER_S INT64_C(1000000000)
-#define GRID_NS ((int64_t)NADIR_ORBIT_CACHE_GRID_S * NS_PER_S)
 #define START_ANGLE_RAD 0.001
 #define NH NADIR_ORBIT_HISTORY
 /* Terms of the gravity field per call when the next node is evaluated
@@ -40,700 +37,6 @@
 #define NADIR_ORBIT_FIELD_TERMS 48
 /* All of them at once. */
 #define ALL_TERMS (NADIR_GRAVITY_NCOEF + 1)
-#include "compiler.h"
-#include "dopri5.h"
-
-/* Everything a force evaluation needs during one call. */
-typedef struct {
-    const nadir_prop_t *p;
-    nadir_orbit_mem_t *m;     /* caches; NULL: compute from scratch */
-    nadir_gravity_work_t *gw; /* working memory of the gravity field */
-    nadir_time_t t0;          /* times are t0 + offset seconds */
-    double tt1, tt2, ut1, ut2;
-    int need_itrs, need_sun, need_moon;
-    nadir_status_t err;       /* first failure inside a force evaluation */
-    uint32_t flags;
-} fctx_t;
-
-typedef struct {
-    double r[3][3];           /* ICRF -> ITRS */
-    double w_icrf[3];         /* Earth rotation vector, ICRF */
-    double sun[3], moon[3];   /* geocentric, ICRF */
-    double rho;               /* density of the last drag evaluation */
-    int have_rho;
-} env_t;
-
-static int64_t floor_div(int64_t a, int64_t b)
-{
-    int64_t q = a / b;
-    if ((a % b != 0) && ((a < 0) != (b < 0))) {
-        q--;
-    }
-    return q;
-}
-
-static void fail(fctx_t *c, nadir_status_t st)
-{
-    if (c->err == NADIR_OK && st < 0) {
-        c->err = st;
-    }
-}
-
-/* ---- configuration ---------------------------------------------------- */
-
-nadir_status_t nadir_orbit_check_cfg(const nadir_prop_cfg_t *cfg)
-{
-    int i;
-    double f;
-    nadir_atmos_indices_t ind = cfg->atmos;
-    if (!isfinite(cfg->re_m) || !(cfg->re_m > 0.0)) {
-        return NADIR_EINVAL;
-    }
-    if (cfg->re_m > NADIR_MAX_RADIUS_M) {
-        return NADIR_ERANGE;
-    }
-    for (i = 0; i < NADIR_GRAVITY_ZONAL_MAX - 1; i++) {
-        if (!isfinite(cfg->zonal_j[i])) {
-            return NADIR_EINVAL;
-        }
-        if (fabs(cfg->zonal_j[i]) > NADIR_MAX_ZONAL_J) {
-            return NADIR_ERANGE;
-        }
-    }
-    switch (cfg->gravity) {
-    case NADIR_GRAVITY_NONE:
-    case NADIR_GRAVITY_POINT:
-    case NADIR_GRAVITY_J2:
-        break;
-    case NADIR_GRAVITY_ZONAL:
-        if (cfg->degree < 2 || cfg->degree > NADIR_GRAVITY_ZONAL_MAX) {
-            return NADIR_ERANGE;
-        }
-        break;
-    case NADIR_GRAVITY_FIELD:
-        if (nadir_gravity_check_model(&cfg->field) != NADIR_OK) {
-            return NADIR_EINVAL;
-        }
-        if (cfg->field.gm_m3_s2 > NADIR_MAX_GM_M3_S2
-            || cfg->field.radius_m > NADIR_MAX_RADIUS_M) {
-            return NADIR_ERANGE;    /* the envelope, nadir/envelope.h */
-        }
-        if (cfg->degree < 2 || cfg->degree > cfg->field.degree) {
-            return NADIR_ERANGE;
-        }
-        break;
-    default:
-        return NADIR_EINVAL;
-    }
-    if ((cfg->drag != 0 && cfg->drag != 1) || (cfg->srp != 0 && cfg->srp != 1)
-        || (cfg->third_body & ~(NADIR_THIRD_SUN | NADIR_THIRD_MOON)) != 0) {
-        return NADIR_EINVAL;
-    }
-    if (!(isfinite(cfg->area_m2) && cfg->area_m2 >= 0.0)
-        || !(isfinite(cfg->cd) && cfg->cd >= 0.0)
-        || !(isfinite(cfg->cr) && cfg->cr >= 0.0)) {
-        return NADIR_EINVAL;
-    }
-    if (cfg->area_m2 > NADIR_MAX_AREA_M2 || cfg->cd > NADIR_MAX_CD || cfg->cr > NADIR_MAX_CR) {
-        return NADIR_ERANGE;
-    }
-    if (nadir_atmos_hp_flux(&ind, &f) != NADIR_OK) {
-        return NADIR_ERANGE;
-    }
-    if (!isfinite(cfg->hp_exponent) || cfg->hp_exponent < NADIR_ATMOS_HP_N_MIN
-        || cfg->hp_exponent > NADIR_ATMOS_HP_N_MAX) {
-        return NADIR_ERANGE;
-    }
-    if (!isfinite(cfg->eop.dut1_s) || !isfinite(cfg->eop.xp_rad)
-        || !isfinite(cfg->eop.yp_rad) || !isfinite(cfg->eop.dx_rad)
-        || !isfinite(cfg->eop.dy_rad)) {
-        return NADIR_EINVAL;
-    }
-    if (fabs(cfg->eop.dut1_s) > 2.0 || fabs(cfg->eop.xp_rad) > NADIR_EARTH_MAX_POLAR_RAD
-        || fabs(cfg->eop.yp_rad) > NADIR_EARTH_MAX_POLAR_RAD
-        || fabs(cfg->eop.dx_rad) > NADIR_EARTH_MAX_CIP_OFFSET_RAD
-        || fabs(cfg->eop.dy_rad) > NADIR_EARTH_MAX_CIP_OFFSET_RAD) {
-        return NADIR_ERANGE;
-    }
-    return NADIR_OK;
-}
-
-static uint32_t fnv(uint32_t h, const void *data, size_t n)
-{
-    const unsigned char *b = (const unsigned char *)data;
-    size_t i;
-    for (i = 0; i < n; i++) {   /* bound: n <= sizeof(double) * NADIR_GRAVITY_NCOEF */
-        h = (h ^ b[i]) * UINT32_C(16777619);
-    }
-    return h;
-}
-
-uint32_t nadir_orbit_force_sig(const nadir_prop_cfg_t *cfg)
-{
-    /* Field by field (no struct padding enters the hash). */
-    uint32_t h = UINT32_C(2166136261);
-    int32_t iv[5];
-    iv[0] = (int32_t)cfg->gravity;
-    iv[1] = (int32_t)cfg->degree;
-    iv[2] = (int32_t)cfg->drag;
-    iv[3] = (int32_t)cfg->srp;
-    iv[4] = (int32_t)cfg->third_body;
-    h = fnv(h, iv, sizeof iv);
-    h = fnv(h, &cfg->gm_m3_s2, sizeof(double));
-    h = fnv(h, &cfg->re_m, sizeof(double));
-    h = fnv(h, cfg->zonal_j, sizeof cfg->zonal_j);
-    h = fnv(h, &cfg->area_m2, sizeof(double));
-    h = fnv(h, &cfg->cd, sizeof(double));
-    h = fnv(h, &cfg->cr, sizeof(double));
-    h = fnv(h, &cfg->atmos.f107_sfu, sizeof(double));
-    h = fnv(h, &cfg->atmos.f107a_sfu, sizeof(double));
-    h = fnv(h, &cfg->atmos.ap, sizeof(double));
-    h = fnv(h, &cfg->hp_exponent, sizeof(double));
-    h = fnv(h, &cfg->eop, sizeof(double) * 5);
-    if (cfg->gravity == NADIR_GRAVITY_FIELD) {
-        h = fnv(h, &cfg->field.gm_m3_s2, sizeof(double));
-        h = fnv(h, &cfg->field.radius_m, sizeof(double));
-        h = fnv(h, cfg->field.c, sizeof cfg->field.c);
-        h = fnv(h, cfg->field.s, sizeof cfg->field.s);
-    }
-    return h;
-}
-
-/* ---- environment on the cache grid ------------------------------------ */
-
-static void grid_jd(int64_t k, double *j1, double *j2)
-{
-    nadir_time_t t;
-    t.tt_ns = k * GRID_NS;
-    nadir_time_tt_jd(t, j1, j2);
-}
-
-/*
- * The next grid point, a part per call.  While the caches hold the grid
- * points k and k + 1, the orbit prepares k + 2 (the one the next refresh
- * loads) in PRE_PARTS parts of the series (nutation, Moon, barycentre) and
- * a final part that assembles them; the refresh then copies the result.
- * The parts sum the same terms in the same order as a direct evaluation:
- * the values are the same to the bit however the work was spread.  If the
- * refresh comes before the last part (a few long calls per hour), the rest
- * is done then.
- */
-#define PRE_Q_PARTS 20
-#define PRE_MOON_PARTS 28
-#define PRE_EMB_PARTS 16
-#define PRE_PARTS (PRE_Q_PARTS + PRE_MOON_PARTS + PRE_EMB_PARTS + 1)
-#define PRE_Q_ACC 0
-#define PRE_MOON_ACC (PRE_Q_ACC + NADIR_XYS_ACC)
-#define PRE_EMB_ACC (PRE_MOON_ACC + NADIR_MOON_ACC)
-#if PRE_EMB_ACC + NADIR_EMB_ACC > NADIR_ORBIT_PRE_WORK
-#error "NADIR_ORBIT_PRE_WORK (nadir/state.h) is too small"
-#endif
-
-/* Range [k0, k1) of part j of n over total terms. */
-static void part_range(int j, int n, int total, int *k0, int *k1)
-{
-    *k0 = (j * total) / n;
-    *k1 = ((j + 1) * total) / n;
-}
-
-/* One part of the grid point m->pre_k; a failed check abandons it (the
- * refresh then evaluates directly and reports the error). */
-static void pre_part(fctx_t *c, nadir_orbit_mem_t *m)
-{
-    int j = (int)m->pre_part, k0, k1, i, q_on, eph;
-    double j1, j2, t = 0.0, d = 0.0;
-    grid_jd(m->pre_k, &j1, &j2);
-    if (j == 0) {
-        for (i = 0; i < NADIR_ORBIT_PRE_WORK; i++) {
-            m->pre_work[i] = 0.0;
-        }
-        m->pre_what = (c->need_itrs ? 1u : 0u) | ((c->need_sun || c->need_moon) ? 2u : 0u)
-                      | (c->need_moon ? 4u : 0u);
-    }
-    q_on = (m->pre_what & 1u) != 0;
-    eph = (m->pre_what & 2u) != 0;
-    if ((q_on && nadir_earth_centuries(j1, j2, &t) != NADIR_OK)
-        || (eph && nadir_ephem_days(j1, j2, &d) != NADIR_OK)) {
-        m->pre_part = 0;            /* abandoned: the refresh evaluates */
-        m->pre_what = 0u;
-        return;
-    }
-    if (j < PRE_Q_PARTS) {
-        if (q_on) {
-            part_range(j, PRE_Q_PARTS, NADIR_XYS_TERMS, &k0, &k1);
-            double *acc = &m->pre_work[PRE_Q_ACC];
-            nadir_earth_xys_part(t, k0, k1, acc);
-        }
-    } else if (j < PRE_Q_PARTS + PRE_MOON_PARTS) {
-        if (eph) {
-            part_range(j - PRE_Q_PARTS, PRE_MOON_PARTS, NADIR_MOON_TERMS, &k0, &k1);
-            double *acc = &m->pre_work[PRE_MOON_ACC];
-            nadir_ephem_moon_part(d, k0, k1, acc);
-        }
-    } else if (j < PRE_PARTS - 1) {
-        if (eph) {
-            part_range(j - PRE_Q_PARTS - PRE_MOON_PARTS, PRE_EMB_PARTS, NADIR_EMB_TERMS,
-                       &k0, &k1);
-            double *acc = &m->pre_work[PRE_EMB_ACC];
-            nadir_ephem_emb_part(d, k0, k1, acc);
-        }
-    } else {
-        if (q_on) {
-            /* as nadir_earth_icrf_to_cirs: X + dX, Y + dY, s */
-            double x, y, s;
-            nadir_earth_xys_finish(t, &m->pre_work[PRE_Q_ACC], &x, &y, &s);
-            if (nadir_earth_cirs_from_xys(x + c->p->cfg.eop.dx_rad, y + c->p->cfg.eop.dy_rad,
-                                          s, m->pre_q) != NADIR_OK) {
-                m->pre_part = 0;
-                m->pre_what = 0u;
-                return;
-            }
-        }
-        if (eph) {
-            nadir_ephem_moon_finish(d, &m->pre_work[PRE_MOON_ACC], m->pre_moon,
-                                    &m->pre_moon[3]);
-            nadir_ephem_sun_finish(&m->pre_work[PRE_EMB_ACC], m->pre_moon, &m->pre_moon[3],
-                                   m->pre_sun, &m->pre_sun[3]);
-            if ((m->pre_what & 4u) == 0u) {
-                memset(m->pre_moon, 0, sizeof m->pre_moon);
-            }
-        }
-    }
-    m->pre_part = (uint32_t)(j + 1);
-}
-
-/* The grid point the caches will load next, if they are in use. */
-static int pre_target(const fctx_t *c, const nadir_orbit_mem_t *m, int64_t *k)
-{
-    int q_use = c->need_itrs, e_use = c->need_sun || c->need_moon;
-    if ((!q_use && !e_use) || (q_use && !m->q_valid) || (e_use && !m->e_valid)
-        || (q_use && e_use && m->q_k != m->e_k)) {
-        return 0;
-    }
-    *k = (q_use ? m->q_k : m->e_k) + 2;
-    return 1;
-}
-
-/* Do one part of the next grid point (none left: nothing). */
-static void pre_advance(fctx_t *c, nadir_orbit_mem_t *m)
-{
-    int64_t k;
-    if (!pre_target(c, m, &k)) {
-        return;
-    }
-    if (m->pre_k != k) {
-        m->pre_k = k;
-        m->pre_part = 0;
-    }
-    if (m->pre_part < PRE_PARTS) {
-        pre_part(c, m);
-    }
-}
-
-/* Complete grid point k now if it is the one in preparation: 1 if its
- * values are ready in m->pre_*. */
-static int pre_ready(fctx_t *c, nadir_orbit_mem_t *m, int64_t k, uint32_t what)
-{
-    int n;
-    if (m->pre_k != k || m->pre_part == 0 || (m->pre_what & what) != what) {
-        return 0;
-    }
-    for (n = 0; n < PRE_PARTS && m->pre_part < PRE_PARTS && m->pre_k == k; n++) {
-        pre_part(c, m);
-    }
-    return m->pre_k == k && m->pre_part == PRE_PARTS;
-}
-
-static void load_q(fctx_t *c, int64_t k, double q[3][3])
-{
-    double j1, j2;
-    if (c->m != NULL && pre_ready(c, c->m, k, 1u)) {
-        memcpy(q, c->m->pre_q, sizeof c->m->pre_q);
-        return;
-    }
-    grid_jd(k, &j1, &j2);
-    fail(c, nadir_earth_icrf_to_cirs(j1, j2, c->p->cfg.eop.dx_rad,
-                                     c->p->cfg.eop.dy_rad, q));
-}
-
-static void load_eph(fctx_t *c, int64_t k, double sun[6], double moon[6])
-{
-    double j1, j2;
-    if (c->m != NULL && pre_ready(c, c->m, k, c->need_moon ? 6u : 2u)
-        && (c->need_moon || (c->m->pre_what & 4u) == 0u)) {
-        memcpy(sun, c->m->pre_sun, sizeof c->m->pre_sun);
-        memcpy(moon, c->m->pre_moon, sizeof c->m->pre_moon);
-        return;
-    }
-    grid_jd(k, &j1, &j2);
-    if (c->need_moon) {
-        fail(c, nadir_ephem_sun_moon(j1, j2, sun, sun + 3, moon, moon + 3));
-    } else {
-        fail(c, nadir_ephem_sun(j1, j2, sun, sun + 3));
-        memset(moon, 0, 6 * sizeof(double));
-    }
-}
-
-static void hermite(const double a[6], const double b[6], double s, double span,
-                    double out[3])
-{
-    double s2 = s * s, s3 = s2 * s;
-    double h00 = 2.0 * s3 - 3.0 * s2 + 1.0, h10 = (s3 - 2.0 * s2 + s) * span;
-    double h01 = -2.0 * s3 + 3.0 * s2, h11 = (s3 - s2) * span;
-    int i;
-    for (i = 0; i < 3; i++) {
-        out[i] = h00 * a[i] + h10 * a[3 + i] + h01 * b[i] + h11 * b[3 + i];
-    }
-}
-
-/* Environment at t0 + off.  With caches, Q is interpolated linearly and the
- * Sun and Moon by cubic Hermite between grid points NADIR_ORBIT_CACHE_GRID_S
- * apart; without caches (c->m == NULL) all is computed at the epoch. */
-static void env_at(fctx_t *c, double off, env_t *e)
-{
-    int64_t t_ns = c->t0.tt_ns + (int64_t)floor(off * 1e9 + 0.5);
-    int64_t k = floor_div(t_ns, GRID_NS);
-    double s = (double)(t_ns - k * GRID_NS) / (double)GRID_NS;
-    double tt2 = c->tt2 + off / 86400.0, ut2 = c->ut2 + off / 86400.0;
-    nadir_orbit_mem_t *m = c->m;
-    int i, j;
-    if (c->need_itrs) {
-        double q[3][3], w[3];
-        if (m == NULL) {
-            fail(c, nadir_earth_icrf_to_cirs(c->tt1, tt2, c->p->cfg.eop.dx_rad,
-                                             c->p->cfg.eop.dy_rad, q));
-        } else {
-            if (!m->q_valid || m->q_k != k) {
-                if (m->q_valid && m->q_k + 1 == k) {
-                    memcpy(m->q0, m->q1, sizeof m->q0);
-                } else {
-                    load_q(c, k, m->q0);
-                }
-                load_q(c, k + 1, m->q1);
-                m->q_k = k;
-                m->q_valid = (c->err == NADIR_OK);
-            }
-            for (i = 0; i < 3; i++) {
-                for (j = 0; j < 3; j++) {
-                    q[i][j] = (1.0 - s) * m->q0[i][j] + s * m->q1[i][j];
-                }
-            }
-        }
-        fail(c, nadir_earth_icrf_to_itrs_q(q, c->tt1, tt2, c->ut1, ut2,
-                                           c->p->cfg.eop.xp_rad,
-                                           c->p->cfg.eop.yp_rad, e->r));
-        fail(c, nadir_earth_omega_itrs(c->p->cfg.eop.xp_rad, c->p->cfg.eop.yp_rad, w));
-        nadir_mat3_tmul_vec(e->r, w, e->w_icrf);
-    }
-    if (c->need_sun || c->need_moon) {
-        if (m == NULL) {
-            if (c->need_moon) {
-                fail(c, nadir_ephem_sun_moon(c->tt1, tt2, e->sun, NULL, e->moon, NULL));
-            } else {
-                fail(c, nadir_ephem_sun(c->tt1, tt2, e->sun, NULL));
-            }
-        } else {
-            if (!m->e_valid || m->e_k != k) {
-                if (m->e_valid && m->e_k + 1 == k) {
-                    memcpy(m->sun0, m->sun1, sizeof m->sun0);
-                    memcpy(m->moon0, m->moon1, sizeof m->moon0);
-                } else {
-                    load_eph(c, k, m->sun0, m->moon0);
-                }
-                load_eph(c, k + 1, m->sun1, m->moon1);
-                m->e_k = k;
-                m->e_valid = (c->err == NADIR_OK);
-            }
-            hermite(m->sun0, m->sun1, s, (double)NADIR_ORBIT_CACHE_GRID_S, e->sun);
-            hermite(m->moon0, m->moon1, s, (double)NADIR_ORBIT_CACHE_GRID_S, e->moon);
-        }
-    }
-}
-
-/* ---- forces ----------------------------------------------------------- */
-
-static void third_body(double gm, const double s[3], const double r[3],
-                       double a[3])
-{
-    double d[3], dn, sn;
-    nadir_vec3_axpy(s, -1.0, r, d);
-    dn = nadir_vec3_norm(d);
-    sn = nadir_vec3_norm(s);
-    nadir_vec3_axpy(a, gm / (dn * dn * dn), d, a);
-    nadir_vec3_axpy(a, -gm / (sn * sn * sn), s, a);
-}
-
-/* Harris-Priester density at ri (ITRS) with the Sun of e: NADIR_OK, or
- * the density table's flux clamp raised as a flag (not an error), or the
- * model's error for the caller to weigh. */
-static nadir_status_t density_at(fctx_t *c, env_t *e, const double ri[3], double *rho)
-{
-    double si[3];
-    nadir_status_t st;
-    nadir_mat3_mul_vec(e->r, e->sun, si);
-    st = nadir_atmos_hp_density_itrs(ri, si, c->p->cfg.hp_exponent, &c->p->cfg.atmos, rho);
-    if (st == NADIR_LIMITED) {
-        c->flags |= NADIR_FLAG_ATMOS_FLUX_CLAMP;
-        st = NADIR_OK;
-    }
-    return st;
-}
-
-/* The gravity part of the acceleration (ICRF) at r (ri: ITRS).  The field
- * runs on c->gw: the integrator's working memory in the state (no large
- * frame on the step's path), or nadir_orbit_accel's own. */
-static nadir_status_t accel_gravity(fctx_t *c, env_t *e, const double r[3],
-                                    const double ri[3], double a[3])
-{
-    const nadir_prop_cfg_t *cfg = &c->p->cfg;
-    double ai[3];
-    nadir_status_t st = NADIR_OK;
-    switch (cfg->gravity) {
-    case NADIR_GRAVITY_NONE:
-        a[0] = a[1] = a[2] = 0.0;
-        break;
-    case NADIR_GRAVITY_POINT:
-        st = nadir_gravity_accel_point_mass(cfg->gm_m3_s2, r, a, NULL);
-        break;
-    case NADIR_GRAVITY_J2:
-    case NADIR_GRAVITY_ZONAL:
-        st = nadir_gravity_accel_zonal(cfg->gm_m3_s2, cfg->re_m, cfg->zonal_j,
-                                       cfg->gravity == NADIR_GRAVITY_J2 ? 2 : cfg->degree,
-                                       ri, ai, NULL);
-        nadir_mat3_tmul_vec(e->r, ai, a);
-        break;
-    case NADIR_GRAVITY_FIELD:
-        if (c->gw == NULL) {
-            st = NADIR_EINVAL;       /* nadir_orbit_accel takes accel_scratch */
-            break;
-        }
-        st = nadir_gravity_work_begin(c->gw, &cfg->field, cfg->degree, cfg->degree, ri, 0);
-        if (st == NADIR_OK) {
-            (void)nadir_gravity_work_run(c->gw, &cfg->field, NADIR_MAX_GRAVITY_DEGREE + 1);
-            nadir_gravity_work_finish(c->gw, &cfg->field, ai, NULL);
-        }
-        nadir_mat3_tmul_vec(e->r, ai, a);
-        break;
-    default:
-        st = NADIR_EINVAL;
-        break;
-    }
-    if (st != NADIR_OK) {
-        a[0] = a[1] = a[2] = 0.0;
-    }
-    return st;
-}
-
-/* The rest of the acceleration at (r, v): drag, radiation pressure, third
- * bodies, added to a. */
-static void accel_rest(fctx_t *c, env_t *e, const double r[3], const double v[3],
-                       const double ri[3], double a[3])
-{
-    const nadir_prop_cfg_t *cfg = &c->p->cfg;
-    if (cfg->drag && cfg->area_m2 > 0.0) {
-        double rho = 0.0, vr[3], wxr[3], vn;
-        fail(c, density_at(c, e, ri, &rho));
-        e->rho = rho;
-        e->have_rho = 1;
-        nadir_vec3_cross(e->w_icrf, r, wxr);
-        nadir_vec3_axpy(v, -1.0, wxr, vr);
-        vn = nadir_vec3_norm(vr);
-        nadir_vec3_axpy(a, -0.5 * rho * cfg->cd * cfg->area_m2 / c->p->sc.mass_kg * vn,
-                        vr, a);
-    }
-    if (cfg->srp && cfg->area_m2 > 0.0) {
-        double nu = 0.0, phi = 0.0, d[3];
-        fail(c, nadir_ephem_shadow(r, e->sun, NULL, &nu));
-        fail(c, nadir_ephem_solar_flux(r, e->sun, &phi));
-        nadir_vec3_axpy(r, -1.0, e->sun, d);
-        nadir_vec3_axpy(a, nu * phi / NADIR_C_M_S * cfg->cr * cfg->area_m2
-                               / c->p->sc.mass_kg / nadir_vec3_norm(d),
-                        d, a);
-    }
-    if ((cfg->third_body & NADIR_THIRD_SUN) != 0) {
-        third_body(NADIR_GM_SUN_M3_S2, e->sun, r, a);
-    }
-    if ((cfg->third_body & NADIR_THIRD_MOON) != 0) {
-        third_body(NADIR_GM_MOON_M3_S2, e->moon, r, a);
-    }
-}
-
-static void accel(fctx_t *c, env_t *e, const double r[3],
-                  const double v[3], double a[3])
-{
-    double ri[3] = {0.0, 0.0, 0.0};
-    nadir_status_t st;
-    if (c->need_itrs) {
-        nadir_mat3_mul_vec(e->r, r, ri);
-    }
-    st = accel_gravity(c, e, r, ri, a);
-    fail(c, st);
-    if (st != NADIR_OK) {
-        return;
-    }
-    accel_rest(c, e, r, v, ri, a);
-}
-
-static void setup(fctx_t *c, const nadir_prop_t *p, nadir_orbit_mem_t *m,
-                  nadir_time_t t0)
-{
-    const nadir_prop_cfg_t *cfg = &p->cfg;
-    c->p = p;
-    c->m = m;
-    c->gw = (m != NULL) ? &m->gwork : NULL;
-    c->t0 = t0;
-    if (m != NULL && m->force_sig != p->force_sig) {
-        /* another force model (or Earth orientation): nothing kept holds */
-        m->valid = 0;
-        m->q_valid = 0;
-        m->e_valid = 0;
-        m->pre_part = 0;
-        m->env_valid[0] = m->env_valid[1] = 0;
-        m->force_sig = p->force_sig;
-    }
-    c->err = NADIR_OK;
-    c->flags = 0;
-    /* the attitude torques of the next step reuse the orbit's environment */
-    c->need_itrs = cfg->gravity >= NADIR_GRAVITY_J2 || cfg->drag
-                   || (cfg->torques & NADIR_TORQUE_AERO) != 0;
-    c->need_sun = cfg->srp || cfg->drag || (cfg->third_body & NADIR_THIRD_SUN) != 0
-                  || (cfg->torques & (NADIR_TORQUE_AERO | NADIR_TORQUE_SRP)) != 0;
-    c->need_moon = (cfg->third_body & NADIR_THIRD_MOON) != 0;
-    nadir_time_tt_jd(t0, &c->tt1, &c->tt2);
-    c->ut1 = c->tt1;
-    c->ut2 = c->tt2;
-    if (c->need_itrs) {
-        fail(c, nadir_time_ut1_jd(t0, cfg->eop.dut1_s, &c->ut1, &c->ut2, &c->flags));
-    }
-}
-
-NADIR_NOINLINE static void accel_at(fctx_t *c, double off, const double r[3],
-                                    const double v[3], double a[3])
-{
-    env_t e;
-    env_at(c, off, &e);
-    e.have_rho = 0;
-    accel(c, &e, r, v, a);
-}
-
-/* The field's terms on a working memory of this frame's own. */
-NADIR_NOINLINE static nadir_status_t field_scratch(const nadir_prop_cfg_t *cfg,
-                                                   const double ri[3], double ai[3])
-{
-    return nadir_gravity_accel_field(&cfg->field, cfg->degree, cfg->degree, ri, ai, NULL);
-}
-
-/* The acceleration at offset 0 without the integrator's memory
- * (nadir_orbit_accel): as accel_at, with the field on field_scratch. */
-NADIR_NOINLINE static void accel_scratch(fctx_t *c, const double r[3], const double v[3],
-                                         double a[3])
-{
-    env_t e;
-    double ri[3] = {0.0, 0.0, 0.0}, ai[3];
-    nadir_status_t st;
-    env_at(c, 0.0, &e);
-    e.have_rho = 0;
-    if (c->need_itrs) {
-        nadir_mat3_mul_vec(e.r, r, ri);
-    }
-    if (c->p->cfg.gravity == NADIR_GRAVITY_FIELD) {
-        st = field_scratch(&c->p->cfg, ri, ai);
-        nadir_mat3_tmul_vec(e.r, ai, a);
-    } else {
-        st = accel_gravity(c, &e, r, ri, a);
-    }
-    fail(c, st);
-    if (st != NADIR_OK) {
-        a[0] = a[1] = a[2] = 0.0;
-        return;
-    }
-    accel_rest(c, &e, r, v, ri, a);
-}
-
-/* The central term alone (point mass of the model in use). */
-static void central(const nadir_prop_t *p, const double r[3], double a[3])
-{
-    double rn;
-    if (p->cfg.gravity == NADIR_GRAVITY_NONE) {
-        a[0] = a[1] = a[2] = 0.0;
-        return;
-    }
-    rn = nadir_vec3_norm(r);
-    nadir_vec3_scale(r, -p->gm_central_m3_s2 / (rn * rn * rn), a);
-}
-
-nadir_status_t nadir_orbit_accel(const nadir_prop_t *p, nadir_time_t t,
-                                 const double r_icrf_m[3],
-                                 const double v_icrf_m_s[3],
-                                 double a_icrf_m_s2[3], uint32_t *flags)
-{
-    fctx_t c;
-    double a[3];
-    if (p == NULL || r_icrf_m == NULL || v_icrf_m_s == NULL || a_icrf_m_s2 == NULL
-        || !nadir_body_finite(r_icrf_m, 3) || !nadir_body_finite(v_icrf_m_s, 3)) {
-        return NADIR_EINVAL;
-    }
-    setup(&c, p, NULL, t);
-    if (c.err == NADIR_OK) {
-        accel_scratch(&c, r_icrf_m, v_icrf_m_s, a);
-    }
-    if (c.err != NADIR_OK) {
-        return c.err;
-    }
-    memcpy(a_icrf_m_s2, a, sizeof a);
-    if (flags != NULL) {
-        *flags |= c.flags;
-    }
-    return NADIR_OK;
-}
-
-nadir_status_t nadir_orbit_env(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
-                               nadir_time_t t, const double r_icrf_m[3],
-                               int want_density, nadir_orbit_envpt_t *out,
-                               uint32_t *flags)
-{
-    fctx_t c;
-    env_t e;
-    uint32_t both = mem->env_valid[0] & mem->env_valid[1];
-    if (mem->valid && mem->out_t_ns == t.tt_ns && t.tt_ns >= mem->tp_ns
-        && t.tt_ns <= mem->t_ns && (both & 1u) != 0
-        && (!want_density || (both & 2u) != 0)
-        && memcmp(mem->out_r_m, r_icrf_m, sizeof mem->out_r_m) == 0) {
-        /* the point the integrator last gave out: linear between its two
-         * nodes (see nadir/prop.h for the error) */
-        double s = (double)(t.tt_ns - mem->tp_ns) / (double)mem->h_ns;
-        int i;
-        for (i = 0; i < 3; i++) {
-            out->sun_icrf_m[i] = (1.0 - s) * mem->env_sun_m[0][i] + s * mem->env_sun_m[1][i];
-        }
-        memcpy(out->w_earth_icrf, mem->env_w_earth, sizeof out->w_earth_icrf);
-        out->density_kg_m3 = want_density ? (1.0 - s) * mem->env_rho_kg_m3[0]
-                                                + s * mem->env_rho_kg_m3[1]
-                                          : 0.0;
-        return NADIR_OK;
-    }
-    setup(&c, p, mem, t);
-    c.need_itrs = 1;
-    c.need_sun = 1;
-    env_at(&c, 0.0, &e);
-    out->density_kg_m3 = 0.0;
-    if (c.err == NADIR_OK && want_density) {
-        double ri[3];
-        nadir_mat3_mul_vec(e.r, r_icrf_m, ri);
-        fail(&c, density_at(&c, &e, ri, &out->density_kg_m3));
-    }
-    if (c.err != NADIR_OK) {
-        return c.err;
-    }
-    memcpy(out->sun_icrf_m, e.sun, sizeof e.sun);
-    memcpy(out->w_earth_icrf, e.w_icrf, sizeof e.w_icrf);
-    if (flags != NULL) {
-        *flags |= c.flags;
-    }
-    return NADIR_OK;
-}
-
-/* ---- integrator -------------------------------------------------------- */
 
 /* Fastest angular rate of the osculating two-body orbit, at pericentre:
  * w = mu^2 (1 + e)^2 / h^3 (h = |r x v|); radial motion: |v| / |r|. */
@@ -753,7 +56,7 @@ NADIR_NOINLINE static double max_rate(double gm, const double r[3], const double
 }
 
 /* One fifth-order step of (r, v) over h from offset off. */
-NADIR_NOINLINE static void dopri_step(fctx_t *c, double off, double y[6], double h)
+NADIR_NOINLINE static void dopri_step(nadir_orbit_ctx_t *c, double off, double y[6], double h)
 {
     double k[DOPRI_STAGES][6], yt[6];
     int s, j, i;
@@ -767,7 +70,7 @@ NADIR_NOINLINE static void dopri_step(fctx_t *c, double off, double y[6], double
         k[s][0] = yt[3];
         k[s][1] = yt[4];
         k[s][2] = yt[5];
-        accel_at(c, off + dp_c[s] * h, yt, yt + 3, &k[s][3]);
+        nadir_orbit_accel_at(c, off + dp_c[s] * h, yt, yt + 3, &k[s][3]);
     }
     for (i = 0; i < 6; i++) {
         for (s = 0; s < DOPRI_STAGES; s++) {
@@ -797,11 +100,23 @@ static void weigh(const double w[NH], double f[NH][3], double out[3])
     }
 }
 
+/* The central term alone (point mass of the model in use). */
+static void central(const nadir_prop_t *p, const double r[3], double a[3])
+{
+    double rn;
+    if (p->cfg.gravity == NADIR_GRAVITY_NONE) {
+        a[0] = a[1] = a[2] = 0.0;
+        return;
+    }
+    rn = nadir_vec3_norm(r);
+    nadir_vec3_scale(r, -p->gm_central_m3_s2 / (rn * rn * rn), a);
+}
+
 /* The environment of the newest node: shift the node before it into slot 0
  * and keep e (evaluated at the node, or at its predicted point, which is
  * ~1e-6 m away) in slot 1, with the density at r when the attitude's
  * aerodynamic torque needs one and the forces did not compute it. */
-static void keep_node_env(fctx_t *c, nadir_orbit_mem_t *m, env_t *e, const double r[3])
+static void keep_node_env(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, nadir_orbit_force_env_t *e, const double r[3])
 {
     uint32_t bits = (c->need_sun && c->need_itrs) ? 1u : 0u;
     m->env_valid[0] = m->env_valid[1];
@@ -810,7 +125,7 @@ static void keep_node_env(fctx_t *c, nadir_orbit_mem_t *m, env_t *e, const doubl
     if (bits != 0u && !e->have_rho && (c->p->cfg.torques & NADIR_TORQUE_AERO) != 0) {
         double ri[3];
         nadir_mat3_mul_vec(e->r, r, ri);
-        e->have_rho = density_at(c, e, ri, &e->rho) == NADIR_OK;
+        e->have_rho = nadir_orbit_density_at(c, e, ri, &e->rho) == NADIR_OK;
     }
     if (bits != 0u) {
         memcpy(m->env_sun_m[1], e->sun, sizeof e->sun);
@@ -825,13 +140,13 @@ static void keep_node_env(fctx_t *c, nadir_orbit_mem_t *m, env_t *e, const doubl
 
 /* The start node's acceleration and environment (a frame of its own, off
  * the start-up's deepest path). */
-NADIR_NOINLINE static void start_node(fctx_t *c, nadir_orbit_mem_t *m, const double r0[3],
+NADIR_NOINLINE static void start_node(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, const double r0[3],
                                       const double v0[3])
 {
-    env_t e;
-    env_at(c, 0.0, &e);
+    nadir_orbit_force_env_t e;
+    nadir_orbit_env_at(c, 0.0, &e);
     e.have_rho = 0;
-    accel(c, &e, r0, v0, m->f[NH - 1]);
+    nadir_orbit_accel_env(c, &e, r0, v0, m->f[NH - 1]);
     m->env_valid[1] = 0u;
     keep_node_env(c, m, &e, r0);
     m->env_valid[0] = 0u;
@@ -841,10 +156,10 @@ NADIR_NOINLINE static void start_node(fctx_t *c, nadir_orbit_mem_t *m, const dou
  * by integrating backwards, then the sums from the corrector formulas at
  * the start point:
  *   s1_0 = v_0 / h - sum wv f,   S2_0 = r_0 / h^2 - sum wp f + s1_0. */
-NADIR_NOINLINE static void gj_start(fctx_t *c, nadir_orbit_mem_t *m, const double r0[3],
+NADIR_NOINLINE static void gj_start(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, const double r0[3],
                                     const double v0[3], int64_t h_ns, double wmax)
 {
-    double y[6], sub, h = (double)h_ns / (double)NS_PER_S;
+    double y[6], sub, h = (double)h_ns / (double)NADIR_ORBIT_NS_PER_S;
     uint32_t k, j, nsub;
     double want = ceil(wmax * h / START_ANGLE_RAD);
     nsub = (want < 1.0) ? 1u : (want > (double)NADIR_MAX_SUBSTEPS
@@ -857,7 +172,7 @@ NADIR_NOINLINE static void gj_start(fctx_t *c, nadir_orbit_mem_t *m, const doubl
         for (j = 0; j < nsub; j++) {              /* bound: NADIR_MAX_SUBSTEPS */
             dopri_step(c, -((double)(k - 1) * h + (double)j * sub), y, -sub);
         }
-        accel_at(c, -(double)k * h, y, y + 3, m->f[NH - 1 - k]);
+        nadir_orbit_accel_at(c, -(double)k * h, y, y + 3, m->f[NH - 1 - k]);
     }
     /* y is free now: its first three slots hold the weighted sums */
     weigh(gj_vel_corr, m->f, y);
@@ -895,7 +210,7 @@ NADIR_NOINLINE static void gj_start(fctx_t *c, nadir_orbit_mem_t *m, const doubl
  * of the phases are kept with the node and reported by the call that
  * corrects it, so a result never depends on how the phases were spread.
  */
-static void env_keep(nadir_orbit_mem_t *m, const env_t *e)
+static void env_keep(nadir_orbit_mem_t *m, const nadir_orbit_force_env_t *e)
 {
     memcpy(m->pend_rot, e->r, sizeof m->pend_rot);
     memcpy(m->pend_w, e->w_icrf, sizeof m->pend_w);
@@ -905,7 +220,7 @@ static void env_keep(nadir_orbit_mem_t *m, const env_t *e)
     m->pend_have_rho = (uint32_t)e->have_rho;
 }
 
-static void env_back(const nadir_orbit_mem_t *m, env_t *e)
+static void env_back(const nadir_orbit_mem_t *m, nadir_orbit_force_env_t *e)
 {
     memcpy(e->r, m->pend_rot, sizeof e->r);
     memcpy(e->w_icrf, m->pend_w, sizeof e->w_icrf);
@@ -917,7 +232,7 @@ static void env_back(const nadir_orbit_mem_t *m, env_t *e)
 
 /* Around each phase: the call's error and flags aside, the node's own in
  * their place (pend_leave swaps them back). */
-static void pend_enter(fctx_t *c, const nadir_orbit_mem_t *m, nadir_status_t *err,
+static void pend_enter(nadir_orbit_ctx_t *c, const nadir_orbit_mem_t *m, nadir_status_t *err,
                        uint32_t *flags)
 {
     *err = c->err;
@@ -926,7 +241,7 @@ static void pend_enter(fctx_t *c, const nadir_orbit_mem_t *m, nadir_status_t *er
     c->flags = m->pend_flags;
 }
 
-static void pend_leave(fctx_t *c, nadir_orbit_mem_t *m, nadir_status_t err, uint32_t flags)
+static void pend_leave(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, nadir_status_t err, uint32_t flags)
 {
     m->pend_err = (int32_t)c->err;
     m->pend_flags = c->flags;
@@ -934,13 +249,13 @@ static void pend_leave(fctx_t *c, nadir_orbit_mem_t *m, nadir_status_t err, uint
     c->flags = flags;
 }
 
-NADIR_NOINLINE static void gj_predict(fctx_t *c, nadir_orbit_mem_t *m)
+NADIR_NOINLINE static void gj_predict(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
 {
     double h = m->h_s, tmp[3], ri[3];
-    double off = (double)(m->t_ns + m->h_ns - c->t0.tt_ns) / (double)NS_PER_S;
+    double off = (double)(m->t_ns + m->h_ns - c->t0.tt_ns) / (double)NADIR_ORBIT_NS_PER_S;
     nadir_status_t err;
     uint32_t flags;
-    env_t e;
+    nadir_orbit_force_env_t e;
     m->pend_err = (int32_t)NADIR_OK;
     m->pend_flags = 0;
     pend_enter(c, m, &err, &flags);
@@ -952,7 +267,7 @@ NADIR_NOINLINE static void gj_predict(fctx_t *c, nadir_orbit_mem_t *m)
     nadir_vec3_axpy(m->s1, 1.0, tmp, m->pend_v_m_s);
     nadir_vec3_scale(m->pend_v_m_s, h, m->pend_v_m_s);
     /* the environment at the new node */
-    env_at(c, off, &e);
+    nadir_orbit_env_at(c, off, &e);
     e.rho = 0.0;
     e.have_rho = 0;
     env_keep(m, &e);
@@ -968,7 +283,7 @@ NADIR_NOINLINE static void gj_predict(fctx_t *c, nadir_orbit_mem_t *m)
 
 /* The next phase of the node's evaluation, up to about `terms` terms of
  * the field; 1 when the acceleration is complete. */
-NADIR_NOINLINE static int gj_pend_work(fctx_t *c, nadir_orbit_mem_t *m, int terms)
+NADIR_NOINLINE static int gj_pend_work(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, int terms)
 {
     nadir_status_t err;
     uint32_t flags;
@@ -986,7 +301,7 @@ NADIR_NOINLINE static int gj_pend_work(fctx_t *c, nadir_orbit_mem_t *m, int term
     } else if (m->pend == 2) {
         const nadir_prop_cfg_t *cfg = &c->p->cfg;
         double ri[3] = {0.0, 0.0, 0.0}, ai[3], *a = m->pend_a_m_s2;
-        env_t e;
+        nadir_orbit_force_env_t e;
         env_back(m, &e);
         if (c->need_itrs) {
             nadir_mat3_mul_vec(e.r, m->pend_r_m, ri);
@@ -996,12 +311,12 @@ NADIR_NOINLINE static int gj_pend_work(fctx_t *c, nadir_orbit_mem_t *m, int term
         } else if (cfg->gravity == NADIR_GRAVITY_FIELD) {
             nadir_gravity_work_finish(&m->gwork, &cfg->field, ai, NULL);
             nadir_mat3_tmul_vec(e.r, ai, a);
-            accel_rest(c, &e, m->pend_r_m, m->pend_v_m_s, ri, a);
+            nadir_orbit_accel_rest(c, &e, m->pend_r_m, m->pend_v_m_s, ri, a);
         } else {
-            nadir_status_t st = accel_gravity(c, &e, m->pend_r_m, ri, a);
+            nadir_status_t st = nadir_orbit_accel_gravity(c, &e, m->pend_r_m, ri, a);
             fail(c, st);
             if (st == NADIR_OK) {
-                accel_rest(c, &e, m->pend_r_m, m->pend_v_m_s, ri, a);
+                nadir_orbit_accel_rest(c, &e, m->pend_r_m, m->pend_v_m_s, ri, a);
             }
         }
         env_keep(m, &e);
@@ -1011,10 +326,10 @@ NADIR_NOINLINE static int gj_pend_work(fctx_t *c, nadir_orbit_mem_t *m, int term
     return m->pend == 3;
 }
 
-NADIR_NOINLINE static void gj_correct(fctx_t *c, nadir_orbit_mem_t *m)
+NADIR_NOINLINE static void gj_correct(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
 {
     double h = m->h_s, tmp[3], fp[3], s1[3], s1c[3], pert[3], cen[3], r[3], v[3];
-    env_t e;
+    nadir_orbit_force_env_t e;
     int i;
     fail(c, (nadir_status_t)m->pend_err);
     c->flags |= m->pend_flags;
@@ -1055,7 +370,7 @@ NADIR_NOINLINE static void gj_correct(fctx_t *c, nadir_orbit_mem_t *m)
 }
 
 /* The phases of the next node's evaluation not yet done, all of them. */
-static void gj_pend_finish(fctx_t *c, nadir_orbit_mem_t *m)
+static void gj_pend_finish(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
 {
     int n;
     if (m->pend == 0) {
@@ -1069,7 +384,7 @@ static void gj_pend_finish(fctx_t *c, nadir_orbit_mem_t *m)
 }
 
 /* A whole step: the phases not yet done, then the correction. */
-static void gj_step(fctx_t *c, nadir_orbit_mem_t *m)
+static void gj_step(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
 {
     gj_pend_finish(c, m);
     gj_correct(c, m);
@@ -1133,7 +448,7 @@ NADIR_NOINLINE static void interp_node(const nadir_orbit_mem_t *m, int64_t t_ns,
  * turns no more than that (so that every m-th call ends on a node). */
 static int64_t plan_step(double wmax, int64_t dt_ns, int *capped)
 {
-    double dt = (double)dt_ns / (double)NS_PER_S;
+    double dt = (double)dt_ns / (double)NADIR_ORBIT_NS_PER_S;
     double want = ceil(wmax * dt / NADIR_ORBIT_STEP_ANGLE_RAD);
     double mult;
     int64_t h_ns;
@@ -1176,7 +491,7 @@ static int64_t nodes_to(const nadir_orbit_mem_t *m, int64_t t_ns)
 /* Start the history at (c->t0, r0, v0) on a grid planned for calls of
  * span_ns (NADIR_FLAG_ORBIT_START, and NADIR_FLAG_SUBSTEP_CAP if the plan
  * was capped). */
-static inline nadir_status_t restart(fctx_t *c, nadir_orbit_mem_t *m, const double r0[3],
+static inline nadir_status_t restart(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, const double r0[3],
                                      const double v0[3], int64_t span_ns)
 {
     double wmax = max_rate(c->p->gm_central_m3_s2, r0, v0);
@@ -1197,7 +512,7 @@ nadir_status_t nadir_orbit_advance(const nadir_prop_t *p,
                                    double dt, double r1[3], double v1[3],
                                    double a1[3], uint32_t *flags)
 {
-    fctx_t c;
+    nadir_orbit_ctx_t c;
     double r[3], v[3], a[3];
     nadir_time_t t1;
     int64_t need = 0;
@@ -1213,7 +528,7 @@ nadir_status_t nadir_orbit_advance(const nadir_prop_t *p,
     if (nadir_time_add(t0, dt, &t1, NULL) != NADIR_OK || t1.tt_ns <= t0.tt_ns) {
         return NADIR_EINVAL;
     }
-    setup(&c, p, mem, t0);
+    nadir_orbit_setup(&c, p, mem, t0);
     if (c.err != NADIR_OK) {
         return c.err;
     }
@@ -1250,11 +565,11 @@ nadir_status_t nadir_orbit_advance(const nadir_prop_t *p,
                 } else if (mem->pend < 3) {
                     (void)gj_pend_work(&c, mem, NADIR_ORBIT_FIELD_TERMS);
                 } else {
-                    pre_advance(&c, mem);
+                    nadir_orbit_pre_advance(&c, mem);
                 }
             }
         } else {
-            pre_advance(&c, mem);
+            nadir_orbit_pre_advance(&c, mem);
         }
     }
     if (c.err != NADIR_OK) {
@@ -1285,7 +600,7 @@ nadir_status_t nadir_orbit_start(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
                                  nadir_time_t t0, const double r0[3],
                                  const double v0[3], double dt, uint32_t *flags)
 {
-    fctx_t c;
+    nadir_orbit_ctx_t c;
     nadir_time_t t1;
     nadir_status_t st;
     int n;
@@ -1296,7 +611,7 @@ nadir_status_t nadir_orbit_start(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
     if (nadir_time_add(t0, dt, &t1, NULL) != NADIR_OK || t1.tt_ns <= t0.tt_ns) {
         return NADIR_EINVAL;
     }
-    setup(&c, p, mem, t0);
+    nadir_orbit_setup(&c, p, mem, t0);
     if (c.err != NADIR_OK) {
         return c.err;
     }
@@ -1305,8 +620,8 @@ nadir_status_t nadir_orbit_start(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
         return st;
     }
     gj_pend_finish(&c, mem);                      /* the first node, up to its correction */
-    for (n = 0; n < PRE_PARTS && c.err == NADIR_OK; n++) {
-        pre_advance(&c, mem);
+    for (n = 0; n < NADIR_ORBIT_PRE_PARTS && c.err == NADIR_OK; n++) {
+        nadir_orbit_pre_advance(&c, mem);
     }
     if (c.err != NADIR_OK) {
         mem->valid = 0;

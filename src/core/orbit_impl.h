@@ -1,11 +1,94 @@
 /*
- * orbit_impl.h - the orbit integrator, private to src/core (used by
- * prop.c).
+ * orbit_impl.h - the orbit, private to src/core: the integrator's entry
+ * points for prop.c, and what its modules (orbit.c the integrator,
+ * orbit_cfg.c, orbit_cache.c, orbit_force.c) share.
  */
 #ifndef NADIR_ORBIT_IMPL_H
 #define NADIR_ORBIT_IMPL_H
 
 #include "nadir/orbit.h"
+
+#define NADIR_ORBIT_NS_PER_S INT64_C(1000000000)
+#define NADIR_ORBIT_GRID_NS ((int64_t)NADIR_ORBIT_CACHE_GRID_S * NADIR_ORBIT_NS_PER_S)
+
+/* Parts of the next cache grid point (orbit_cache.c): the series of the
+ * nutation, the Moon and the barycentre, and a last part that assembles
+ * them. */
+#define NADIR_ORBIT_PRE_Q_PARTS 20
+#define NADIR_ORBIT_PRE_MOON_PARTS 28
+#define NADIR_ORBIT_PRE_EMB_PARTS 16
+#define NADIR_ORBIT_PRE_PARTS (NADIR_ORBIT_PRE_Q_PARTS + NADIR_ORBIT_PRE_MOON_PARTS \
+                               + NADIR_ORBIT_PRE_EMB_PARTS + 1)
+
+/* Everything a force evaluation needs during one call. */
+typedef struct {
+    const nadir_prop_t *p;
+    nadir_orbit_mem_t *m;     /* caches; NULL: compute from scratch */
+    nadir_gravity_work_t *gw; /* working memory of the gravity field */
+    nadir_time_t t0;          /* times are t0 + offset seconds */
+    double tt1, tt2, ut1, ut2;
+    int need_itrs, need_sun, need_moon;
+    nadir_status_t err;       /* first failure inside a force evaluation */
+    uint32_t flags;
+} nadir_orbit_ctx_t;
+
+/* The environment of the forces at one epoch. */
+typedef struct {
+    double r[3][3];           /* ICRF -> ITRS */
+    double w_icrf[3];         /* Earth rotation vector, ICRF */
+    double sun[3], moon[3];   /* geocentric, ICRF */
+    double rho;               /* density of the last drag evaluation */
+    int have_rho;
+} nadir_orbit_force_env_t;
+
+static inline int64_t nadir_orbit_floor_div(int64_t a, int64_t b)
+{
+    int64_t q = a / b;
+    if ((a % b != 0) && ((a < 0) != (b < 0))) {
+        q--;
+    }
+    return q;
+}
+
+static inline void fail(nadir_orbit_ctx_t *c, nadir_status_t st)
+{
+    if (c->err == NADIR_OK && st < 0) {
+        c->err = st;
+    }
+}
+
+/* ---- between the orbit's modules (orbit_cache.c, orbit_force.c) ---- */
+
+/** Prepare c for evaluations from epoch t0 with the caches of m (NULL:
+ *  none); a changed force model invalidates everything m keeps. */
+void nadir_orbit_setup(nadir_orbit_ctx_t *c, const nadir_prop_t *p, nadir_orbit_mem_t *m,
+                       nadir_time_t t0);
+
+/** Environment at t0 + off: from the caches when c->m is set, else at the
+ *  epoch from the models. */
+void nadir_orbit_env_at(nadir_orbit_ctx_t *c, double off, nadir_orbit_force_env_t *e);
+
+/** One part of the next cache grid point (none left: nothing). */
+void nadir_orbit_pre_advance(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m);
+
+/** Harris-Priester density at ri (ITRS) with the Sun of e. */
+nadir_status_t nadir_orbit_density_at(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e, const double ri[3], double *rho);
+
+/** The gravity part of the acceleration (ICRF) at r (ri: ITRS). */
+nadir_status_t nadir_orbit_accel_gravity(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e, const double r[3],
+                                         const double ri[3], double a[3]);
+
+/** Drag, radiation pressure and third bodies at (r, v), added to a. */
+void nadir_orbit_accel_rest(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e, const double r[3], const double v[3],
+                            const double ri[3], double a[3]);
+
+/** The whole acceleration at (r, v) in the environment e. */
+void nadir_orbit_accel_env(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e, const double r[3], const double v[3],
+                           double a[3]);
+
+/** The whole acceleration at (t0 + off, r, v). */
+void nadir_orbit_accel_at(nadir_orbit_ctx_t *c, double off, const double r[3], const double v[3],
+                          double a[3]);
 
 /** Check the orbit part of a configuration (against sc for the mass). */
 nadir_status_t nadir_orbit_check_cfg(const nadir_prop_cfg_t *cfg);
@@ -37,12 +120,12 @@ typedef struct {
     double sun_icrf_m[3];      /**< geocentric Sun */
     double w_earth_icrf[3];    /**< Earth rotation vector, ICRF, rad/s */
     double density_kg_m3;      /**< at r (0 when outside the tables' top) */
-} nadir_orbit_envpt_t;
+} nadir_orbit_torque_env_t;
 
 /** Environment at (t, r) from the models, using mem's caches. */
 nadir_status_t nadir_orbit_env(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
                                nadir_time_t t, const double r_icrf_m[3],
-                               int want_density, nadir_orbit_envpt_t *out,
+                               int want_density, nadir_orbit_torque_env_t *out,
                                uint32_t *flags);
 
 #endif /* NADIR_ORBIT_IMPL_H */

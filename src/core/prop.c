@@ -693,7 +693,7 @@ NADIR_NOINLINE static nadir_status_t env_from_models(const nadir_prop_t *p,
                                                      const double r[3], const double v[3],
                                                      step_env_t *c, uint32_t *flags)
 {
-    nadir_orbit_envpt_t e;
+    nadir_orbit_torque_env_t e;
     double d[3], wxr[3], flux = 0.0, nu = 0.0;
     int want_rho = (p->cfg.torques & NADIR_TORQUE_AERO) != 0;
     nadir_status_t st = nadir_orbit_env(p, mem, t, r, want_rho, &e, flags);
