@@ -704,8 +704,15 @@ static void test_state_init(void)
     tally_print(&t);
 }
 
+/* The propagator as it was, with its integrator's memory, bit for bit
+ * (all but the scratch of the step, work.saved*). */
+static int same_prop(const nadir_prop_t *p, const nadir_prop_t *p0)
+{
+    return memcmp(p, p0, offsetof(nadir_prop_t, work.saved)) == 0;
+}
+
 /* One step of a mutated state/env/cmd: the promise either way. */
-static void step_case(const nadir_prop_t *p, nadir_state_t *s, const nadir_env_t *env,
+static void step_case(nadir_prop_t *p, nadir_state_t *s, const nadir_env_t *env,
                       const nadir_cmd_t *cmd, double dt, tally_t *t, const char *what,
                       size_t idx)
 {
@@ -717,17 +724,15 @@ static void step_case(const nadir_prop_t *p, nadir_state_t *s, const nadir_env_t
     p0 = *p;
     st = nadir_prop_step(p, s, env, cmd, dt);
     t->cases++;
-    if (memcmp(p, &p0, sizeof *p) != 0) {
+    if (memcmp(p, &p0, offsetof(nadir_prop_t, work)) != 0) {
         t->bad++;
-        printf("FAIL %s[%zu]: the propagator changed\n", what, idx);
+        printf("FAIL %s[%zu]: the propagator's configuration changed\n", what, idx);
     }
     if (st < 0) {
         t->refused++;
-        /* input refusals change nothing at all; a result or model refusal
-         * leaves the physical state and marks the integrator for a restart */
-        if (memcmp(s, &s0, (st == NADIR_ERESULT) ? offsetof(nadir_state_t, orbit)
-                                                  : sizeof *s) != 0
-            && memcmp(s, &s0, offsetof(nadir_state_t, orbit)) != 0) {
+        /* any refusal (input, model or result) changes nothing: neither the
+         * state nor the integrator's memory in the propagator */
+        if (memcmp(s, &s0, sizeof *s) != 0 || !same_prop(p, &p0)) {
             t->bad++;
             printf("FAIL %s[%zu]: refused (%s) but changed the state\n", what, idx,
                    nadir_status_str(st));
@@ -742,6 +747,7 @@ static void step_case(const nadir_prop_t *p, nadir_state_t *s, const nadir_env_t
     }
     CHECK(t->bad == bad0);     /* one check per case */
     *s = s0;
+    *p = p0;     /* the next case continues from the same history */
 }
 
 static void test_step_fields(void)
@@ -908,7 +914,7 @@ static void test_frames_fields(void)
 
 static void test_epochs(void)
 {
-    static nadir_prop_t p;
+    static nadir_prop_t p, p0;
     static nadir_state_t s, s0;
     nadir_sc_t sc;
     nadir_prop_cfg_t cfg;
@@ -934,6 +940,7 @@ static void test_epochs(void)
         nadir_status_t st;
         memset(&s, 0x3c, sizeof s);
         s0 = s;
+        p0 = p;
         st = nadir_state_init(&s, &p, e, R0, V0, Q0, W0, NULL);
         t.cases++;
         if (in_range) {
@@ -952,11 +959,12 @@ static void test_epochs(void)
             s.t = e;
         }
         s0 = s;
+        p0 = p;
         st = nadir_prop_step(&p, &s, NULL, NULL, 1.0);
         t.cases++;
         if (st < 0) {
             t.refused++;
-            CHECK(memcmp(&s, &s0, offsetof(nadir_state_t, orbit)) == 0);
+            CHECK(memcmp(&s, &s0, sizeof s) == 0 && same_prop(&p, &p0));
         } else {
             t.ok++;
             CHECK(state_in_envelope(&p, &s));
@@ -1072,9 +1080,77 @@ static void test_epochs(void)
 
 /* ---- class 6: states whose step would leave the envelope --------------- */
 
+/* Steps refused with ERESULT in the middle of a run, with the integrator's
+ * history warm and its work ahead in every phase (the next node's field
+ * half done, its forces, the next cache grid point): each refusal leaves
+ * the state and the propagator as they were, bit for bit, and the run
+ * that went through the refusals ends on the same state, bit for bit, as
+ * the run without them.  Gravity field 8x8, 10 Hz (nodes every ~18
+ * calls) and 2 Hz (a node call while the field is half done). */
+static void test_refusal_mid_run(tally_t *t)
+{
+    static nadir_prop_t p, p0, pr;
+    static nadir_state_t s, s0, sr;
+    nadir_sc_t sc;
+    nadir_prop_cfg_t cfg;
+    nadir_cmd_t bad, none;
+    double w[3] = {0.01, 0.0, 0.0};
+    const double dts[2] = {0.1, 0.5};
+    long k, refused = 0, nodes = 0, node_refused = 0, phases[4] = {0, 0, 0, 0};
+    int d;
+    make_sc(&sc);
+    sc.n_wheels = 0;
+    sc.n_surfaces = 0;
+    sc.inertia_kg_m2[0][0] = sc.inertia_kg_m2[1][1] = sc.inertia_kg_m2[2][2] = 1e-6;
+    sc.inertia_kg_m2[0][1] = sc.inertia_kg_m2[1][0] = 0.0;
+    make_cfg(&cfg);
+    cfg.gravity = NADIR_GRAVITY_FIELD;
+    cfg.degree = 8;
+    cfg.third_body = NADIR_THIRD_SUN | NADIR_THIRD_MOON;
+    cfg.torques = NADIR_TORQUE_CONTROL | NADIR_TORQUE_GG;
+    memset(&none, 0, sizeof none);
+    memset(&bad, 0, sizeof bad);
+    bad.torque_body_N_m[1] = NADIR_MAX_TORQUE_N_M;   /* the rate leaves the envelope */
+    for (d = 0; d < 2; d++) {
+        CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
+        CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), R0, V0, Q0, w, NULL), NADIR_OK);
+        pr = p;
+        sr = s;
+        for (k = 0; k < 400; k++) {
+            nadir_status_t st;
+            if (k % 3 == 1) {
+                s0 = s;
+                p0 = p;
+                phases[p.work.memory.next_phase & 3u]++;
+                st = nadir_prop_step(&p, &s, NULL, &bad, dts[d]);
+                t->cases++;
+                if (st == NADIR_ERESULT) {
+                    t->refused++;
+                    refused++;
+                }
+                CHECK_EQ_INT(st, NADIR_ERESULT);
+                CHECK(memcmp(&s, &s0, sizeof s) == 0 && same_prop(&p, &p0));
+            }
+            st = nadir_prop_step(&p, &s, NULL, &none, dts[d]);
+            CHECK(st >= 0);
+            nodes += p.work.memory.substeps > 0;
+            node_refused += (k % 3 == 1) && p.work.memory.substeps > 0;
+            CHECK(nadir_prop_step(&pr, &sr, NULL, &none, dts[d]) >= 0);
+        }
+        CHECK(memcmp(&s, &sr, sizeof s) == 0);
+        CHECK(memcmp(&p, &pr, offsetof(nadir_prop_t, work.saved)) == 0);
+    }
+    printf("refused mid-run: %ld steps refused (ERESULT), the next node's phase at"
+           " them: none %ld, field %ld, forces %ld, done %ld; %ld node steps, %ld of them"
+           " after a refusal of the same step; the runs end on the same state, bit for"
+           " bit\n", refused, phases[0], phases[1], phases[2], phases[3], nodes, node_refused);
+    CHECK(phases[1] > 0 && phases[2] + phases[3] > 0 && phases[0] > 0 && node_refused > 0);
+}
+
+
 static void test_results(void)
 {
-    static nadir_prop_t p;
+    static nadir_prop_t p, p0;
     static nadir_state_t s, s0;
     nadir_sc_t sc;
     nadir_prop_cfg_t cfg;
@@ -1099,17 +1175,18 @@ static void test_results(void)
         CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), R0, V0, Q0, w, NULL), NADIR_OK);
         cmd.torque_body_N_m[k % 3] = (k < 3 ? 1.0 : -1.0) * NADIR_MAX_TORQUE_N_M;
         s0 = s;
+        p0 = p;
         st = nadir_prop_step(&p, &s, NULL, &cmd, 1.0);
         t.cases++;
         CHECK_EQ_INT(st, NADIR_ERESULT);
-        CHECK(memcmp(&s, &s0, offsetof(nadir_state_t, orbit)) == 0);
-        CHECK(s.orbit.valid == 0);
+        CHECK(memcmp(&s, &s0, sizeof s) == 0 && same_prop(&p, &p0));
         t.refused += (st < 0);
         cmd.torque_body_N_m[k % 3] = 0.0;
     }
     /* the control torque of the report: 1e26 N m is refused as input */
     cmd.torque_body_N_m[0] = 1e26;
     s0 = s;
+    p0 = p;
     CHECK_EQ_INT(nadir_prop_step(&p, &s, NULL, &cmd, 1.0), NADIR_ERANGE);
     CHECK(memcmp(&s, &s0, sizeof s) == 0);
     t.cases++;
@@ -1129,13 +1206,14 @@ static void test_results(void)
     CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), R0, V0, Q0, W0, ws), NADIR_OK);
     cmd.wheel_torque_N_m[0] = NADIR_MAX_WHEEL_TORQUE_N_M;
     s0 = s;
+    p0 = p;
     st = nadir_prop_step(&p, &s, NULL, &cmd, 10.0);
     t.cases++;
     printf("wheel at %.4g rad/s, J 1e-6 kg m^2, 1e3 N m for 10 s: %s\n", ws[0],
            nadir_status_str(st));
     CHECK(st < 0);
     t.refused += (st < 0);
-    CHECK(memcmp(&s, &s0, offsetof(nadir_state_t, orbit)) == 0);
+    CHECK(memcmp(&s, &s0, sizeof s) == 0 && same_prop(&p, &p0));
     cmd.wheel_torque_N_m[0] = 0.0;
     /* (c) the orbit: near the largest distance, flying out at the largest
      * speed, for a day */
@@ -1148,13 +1226,14 @@ static void test_results(void)
     v[1] = v[2] = 0.0;
     CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), r, v, Q0, W0, NULL), NADIR_OK);
     s0 = s;
+    p0 = p;
     st = nadir_prop_step(&p, &s, NULL, NULL, NADIR_MAX_STEP_S);
     t.cases++;
     printf("orbit at 0.99 x %g m, 0.99 x %g m/s outward, one day: %s\n", NADIR_MAX_RADIUS_M,
            NADIR_MAX_SPEED_M_S, nadir_status_str(st));
     CHECK_EQ_INT(st, NADIR_ERESULT);
     t.refused += (st < 0);
-    CHECK(memcmp(&s, &s0, offsetof(nadir_state_t, orbit)) == 0);
+    CHECK(memcmp(&s, &s0, sizeof s) == 0 && same_prop(&p, &p0));
     /* (d) falling into the point mass from just outside the smallest
      * distance: refused (the speed leaves the envelope), or a finite step */
     cfg.gravity = NADIR_GRAVITY_POINT;
@@ -1164,11 +1243,12 @@ static void test_results(void)
         v[0] = v[1] = v[2] = 0.0;
         CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), r, v, Q0, W0, NULL), NADIR_OK);
         s0 = s;
+        p0 = p;
         st = nadir_prop_step(&p, &s, NULL, NULL, 10.0);
         t.cases++;
         if (st < 0) {
             t.refused++;
-            CHECK(memcmp(&s, &s0, offsetof(nadir_state_t, orbit)) == 0);
+            CHECK(memcmp(&s, &s0, sizeof s) == 0 && same_prop(&p, &p0));
         } else {
             t.ok++;
             CHECK(state_in_envelope(&p, &s));
@@ -1177,6 +1257,7 @@ static void test_results(void)
     /* (e) below the smallest distance with gravity: refused at set-up */
     r[0] = NADIR_MIN_RADIUS_M * 0.5;
     s0 = s;
+    p0 = p;
     CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), r, v, Q0, W0, NULL), NADIR_ERANGE);
     CHECK(memcmp(&s, &s0, sizeof s) == 0);
     t.cases++;
@@ -1197,6 +1278,7 @@ static void test_results(void)
         make_env(&env);
         env.density_kg_m3 = 1e20;
         s0 = s;
+        p0 = p;
         CHECK_EQ_INT(nadir_prop_step(&p, &s, &env, NULL, 1.0), NADIR_ERANGE);
         make_env(&env);
         env.v_rel_icrf_m_s[0] = 1e20;
@@ -1211,6 +1293,7 @@ static void test_results(void)
         t.cases += 6;
         t.refused += 6;
     }
+    test_refusal_mid_run(&t);
     tally_print(&t);
     CHECK(strcmp(nadir_status_str(NADIR_ERESULT), "ERESULT") == 0);
 }

@@ -106,7 +106,7 @@ static void two_body_case(const char *name, double a, double e, double inc,
         }
     }
     printf("two-body %s, 1 day, dt %g s (%u integrator steps per step): max |dr| %.3g m,"
-           " |dv| %.3g m/s\n", name, dt, (unsigned)s.orbit.substeps, worst, worst_v);
+           " |dv| %.3g m/s\n", name, dt, (unsigned)p.work.memory.substeps, worst, worst_v);
     CHECK(worst <= tol_m);
 }
 
@@ -205,21 +205,24 @@ static void nodes_match(const nadir_prop_t *p, const double r[3], const double v
                         long *same, long *nodes)
 {
     static nadir_state_t s, big;
+    static nadir_prop_t ps, pb;     /* one propagator per object */
     double q[4] = {0, 0, 0, 1}, w[3] = {0, 0, 0};
     long k;
     *same = 0;
     *nodes = 0;
+    ps = *p;
+    pb = *p;
     if (nadir_state_init(&s, p, epoch(), r, v, q, w, NULL) != NADIR_OK
         || nadir_state_init(&big, p, epoch(), r, v, q, w, NULL) != NADIR_OK) {
         return;
     }
     for (k = 1; k <= 17 * 200; k++) {
-        if (nadir_prop_step(p, &s, NULL, NULL, 1.0) < 0) {
+        if (nadir_prop_step(&ps, &s, NULL, NULL, 1.0) < 0) {
             return;
         }
         if (k % 17 == 0) {
-            if (nadir_prop_step(p, &big, NULL, NULL, 17.0) < 0 || s.orbit.h_s != 17.0
-                || big.orbit.h_s != 17.0) {
+            if (nadir_prop_step(&pb, &big, NULL, NULL, 17.0) < 0
+                || ps.work.memory.h_s != 17.0 || pb.work.memory.h_s != 17.0) {
                 return;
             }
             (*nodes)++;
@@ -272,7 +275,7 @@ static void test_between_nodes(void)
     }
     printf("two-body LEO, 2 h of calls of 0.05..1 s between nodes %.0f s apart: "
            "max |dr| %.3g m, |dv| %.3g m/s, |da|/|a| %.3g, %ld start(s)\n",
-           s.orbit.h_s, worst, worst_v, worst_a, starts);
+           p.work.memory.h_s, worst, worst_v, worst_a, starts);
     CHECK(worst <= 1e-6);
     CHECK(worst_v <= 1e-8);
     CHECK(worst_a <= 1e-9);
@@ -315,26 +318,26 @@ static void test_cache_prefetch(void)
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
     CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), r, v, q, w, NULL), NADIR_OK);
     CHECK(nadir_prop_step(&p, &s, NULL, NULL, 0.1) >= 0);
-    last_k = s.orbit.q_k;
+    last_k = p.work.memory.q_k;
     for (k = 0; k < 3L * 36000L; k++) {
         if (nadir_prop_step(&p, &s, NULL, NULL, 0.1) < 0) {
             CHECK(0);
             return;
         }
-        if (s.orbit.q_k != last_k) {
+        if (p.work.memory.q_k != last_k) {
             nadir_time_t g;
             double j1, j2, qd[3][3], sun[6], moon[6];
             refreshes++;
-            prepared += s.orbit.pre_k == s.orbit.q_k + 1 && s.orbit.pre_part > 0;
-            g.tt_ns = (s.orbit.q_k + 1) * (int64_t)NADIR_ORBIT_CACHE_GRID_S * INT64_C(1000000000);
+            prepared += p.work.memory.pre_k == p.work.memory.q_k + 1 && p.work.memory.pre_part > 0;
+            g.tt_ns = (p.work.memory.q_k + 1) * (int64_t)NADIR_ORBIT_CACHE_GRID_S * INT64_C(1000000000);
             nadir_time_tt_jd(g, &j1, &j2);
             CHECK_EQ_INT(nadir_earth_icrf_to_cirs(j1, j2, 0.0, 0.0, qd), NADIR_OK);
             CHECK_EQ_INT(nadir_ephem_sun_moon(j1, j2, sun, sun + 3, moon, moon + 3), NADIR_OK);
-            same += memcmp(qd, s.orbit.q1, sizeof qd) == 0
-                    && memcmp(sun, s.orbit.sun1, sizeof sun) == 0
-                    && memcmp(moon, s.orbit.moon1, sizeof moon) == 0
-                    && s.orbit.e_k == s.orbit.q_k;
-            last_k = s.orbit.q_k;
+            same += memcmp(qd, p.work.memory.q1, sizeof qd) == 0
+                    && memcmp(sun, p.work.memory.sun1, sizeof sun) == 0
+                    && memcmp(moon, p.work.memory.moon1, sizeof moon) == 0
+                    && p.work.memory.e_k == p.work.memory.q_k;
+            last_k = p.work.memory.q_k;
         }
     }
     printf("hourly caches over 3 h at 10 Hz: %ld refreshes, %ld from the prepared grid point,"
@@ -351,7 +354,7 @@ static void test_prop_start(void)
 {
     nadir_sc_t sc = sc_ball();
     nadir_prop_cfg_t cfg;
-    nadir_prop_t p;
+    static nadir_prop_t p, pb, pk;
     nadir_state_t a, b, keep;
     double r[3] = {6778137.0, 0, 0}, v[3] = {0, 5422.6, 5422.6}, q[4] = {0, 0, 0, 1};
     double w[3] = {0, 0, 0};
@@ -363,11 +366,12 @@ static void test_prop_start(void)
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
     CHECK_EQ_INT(nadir_state_init(&a, &p, epoch(), r, v, q, w, NULL), NADIR_OK);
     b = a;
-    CHECK_EQ_INT(nadir_prop_start(&p, &b, 0.1), NADIR_OK);
-    CHECK(memcmp(&a, &b, offsetof(nadir_state_t, orbit)) == 0);
+    pb = p;
+    CHECK_EQ_INT(nadir_prop_start(&pb, &b, 0.1), NADIR_OK);
+    CHECK(memcmp(&a, &b, sizeof a) == 0);
     for (k = 0; k < 5000; k++) {
         if (nadir_prop_step(&p, &a, NULL, NULL, 0.1) < 0
-            || nadir_prop_step(&p, &b, NULL, NULL, 0.1) < 0) {
+            || nadir_prop_step(&pb, &b, NULL, NULL, 0.1) < 0) {
             CHECK(0);
             return;
         }
@@ -379,25 +383,27 @@ static void test_prop_start(void)
     }
     CHECK(starts == 0);
     CHECK(same == 5000);
-    /* errors: nothing written but the integrator's memory */
+    /* errors: nothing written */
     keep = b;
+    pk = pb;
     CHECK_EQ_INT(nadir_prop_start(NULL, &b, 0.1), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_prop_start(&p, NULL, 0.1), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_prop_start(&p, &b, 0.0), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_prop_start(&p, &b, -1.0), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_prop_start(&p, &b, NAN), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_prop_start(&p, &b, 1e-10), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_start(&pb, NULL, 0.1), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_start(&pb, &b, 0.0), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_start(&pb, &b, -1.0), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_start(&pb, &b, NAN), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_start(&pb, &b, 1e-10), NADIR_EINVAL);
     CHECK(memcmp(&b, &keep, sizeof b) == 0);
+    CHECK(memcmp(&pb, &pk, offsetof(nadir_prop_t, work.saved)) == 0);
     b.pos[NADIR_FRAME_ICRF].v_m_s[1] = INFINITY;
-    CHECK_EQ_INT(nadir_prop_start(&p, &b, 0.1), NADIR_EINVAL);
-    CHECK(memcmp(&b, &keep, offsetof(nadir_state_t, pos)) == 0);
+    CHECK_EQ_INT(nadir_prop_start(&pb, &b, 0.1), NADIR_EINVAL);
+    CHECK(memcmp(&pb, &pk, offsetof(nadir_prop_t, work.saved)) == 0);
     b = keep;
     /* no orbit forces: nothing to start */
     cfg.gravity = NADIR_GRAVITY_NONE;
     cfg.third_body = 0;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
     CHECK_EQ_INT(nadir_prop_start(&p, &b, 0.1), NADIR_OK);
-    CHECK(b.orbit.valid == 0);
+    CHECK(p.work.memory.valid == 0);
 }
 
 /* The attitude environment between nodes (density, Sun) interpolated
@@ -428,10 +434,11 @@ static void test_env_between_nodes(void)
         }
         if (k % 7 == 0) {
             nadir_orbit_torque_env_t a, b;
-            nadir_orbit_mem_t direct = s.orbit;
+            static nadir_orbit_work_t direct;
             double d[3];
-            direct.valid = 0;         /* the models at this point */
-            if (nadir_orbit_env(&p, &s.orbit, s.t, s.pos[NADIR_FRAME_ICRF].r_m, 1, &a, NULL)
+            direct = p.work;
+            direct.memory.valid = 0;  /* the models at this point */
+            if (nadir_orbit_env(&p, &p.work, s.t, s.pos[NADIR_FRAME_ICRF].r_m, 1, &a, NULL)
                     != NADIR_OK
                 || nadir_orbit_env(&p, &direct, s.t, s.pos[NADIR_FRAME_ICRF].r_m, 1, &b, NULL)
                        != NADIR_OK) {
@@ -445,7 +452,7 @@ static void test_env_between_nodes(void)
         }
     }
     printf("attitude environment between nodes %.0f s apart (%ld points, 2 orbits at"
-           " 10 Hz): density %.2g relative, Sun %.2g m\n", s.orbit.h_s, n, worst_rho,
+           " 10 Hz): density %.2g relative, Sun %.2g m\n", p.work.memory.h_s, n, worst_rho,
            worst_sun);
     CHECK(n > 10000);
     CHECK(worst_rho <= 2e-4);
@@ -456,7 +463,7 @@ static void test_restart_and_errors(void)
 {
     nadir_sc_t sc = sc_ball();
     nadir_prop_cfg_t cfg, b;
-    nadir_prop_t p;
+    static nadir_prop_t p, p0;
     nadir_state_t s, s0;
     double r[3] = {6778137.0, 0, 0}, v[3] = {0, 7668.6, 0}, q[4] = {0, 0, 0, 1}, w[3] = {0, 0, 0};
     double a[3];
@@ -482,7 +489,7 @@ static void test_restart_and_errors(void)
      * a grid of its own */
     CHECK(nadir_prop_step(&p, &s, NULL, NULL, 20000.0) >= 0);
     CHECK((s.flags & NADIR_FLAG_ORBIT_START) != 0);
-    CHECK(s.orbit.h_s > 10.0);
+    CHECK(p.work.memory.h_s > 10.0);
     /* a finite but absurd velocity (found by the scenario fuzzer): outside
      * the envelope (NADIR_MAX_SPEED_M_S), a range error for the state's
      * set-up, the step and the start, and nothing written */
@@ -505,10 +512,11 @@ static void test_restart_and_errors(void)
     r[0] = 6378137.0 + 80e3;
     CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), r, v, q, w, NULL), NADIR_OK);
     s0 = s;
+    p0 = p;
     CHECK_EQ_INT(nadir_prop_step(&p, &s, NULL, NULL, 10.0), NADIR_ERANGE);
-    /* the physical state is untouched; the integrator's memory restarts */
-    CHECK(memcmp(&s, &s0, offsetof(nadir_state_t, orbit)) == 0);
-    CHECK(s.orbit.valid == 0);
+    /* the state and the integrator's memory are untouched */
+    CHECK(memcmp(&s, &s0, sizeof s) == 0);
+    CHECK(memcmp(&p, &p0, offsetof(nadir_prop_t, work.saved)) == 0);
     /* configuration errors */
     b = cfg; b.degree = 7; b.gravity = NADIR_GRAVITY_ZONAL;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &b), NADIR_ERANGE);

@@ -2,9 +2,11 @@
 # memory-report.sh OUTDIR - the memory a user of the core provides: the
 # size of each caller-owned structure (tools/memory-sizes.c compiled with
 # $CC and $CFLAGS_MEM, read back with $NM -S), against the budgets:
-#   nadir_state_t  <= MEM_STATE_BUDGET (8192 B): one per propagated object
-#   nadir_prop_t   <= MEM_PROP_BUDGET (16384 B): the prepared propagator,
-#                     with its copy of the gravity model (degree 36)
+#   nadir_state_t  <= MEM_STATE_BUDGET (2048 B): one per propagated object
+#   nadir_prop_t   <= MEM_PROP_BUDGET (24576 B): the prepared propagator,
+#                     one per propagated object, with its copy of the
+#                     gravity model (degree 36) and the orbit integrator's
+#                     memory with the copy a step saves to put back
 # The core allocates nothing itself and holds no writable global
 # (tools/check-purity.sh): this, the stack (tools/stack-graph.py) and the
 # read-only tables are all the memory it uses.
@@ -13,8 +15,8 @@ set -u
 out=${1:-build/flight/memory}
 CC=${CC:-cc}
 NM=${NM:-nm}
-state_budget=${MEM_STATE_BUDGET:-8192}
-prop_budget=${MEM_PROP_BUDGET:-16384}
+state_budget=${MEM_STATE_BUDGET:-2048}
+prop_budget=${MEM_PROP_BUDGET:-24576}
 mkdir -p "$out"
 if ! $CC -std=c99 -Iinclude ${CFLAGS_MEM:-} -c tools/memory-sizes.c -o "$out/sizes.o"; then
     echo "FAIL tools/memory-sizes.c does not compile"

@@ -6,7 +6,8 @@
 #include "nadir/nadir.h"
 
 const char nadir_size_state[sizeof(nadir_state_t)] = {0};
-const char nadir_size_orbit_mem[sizeof(nadir_orbit_mem_t)] = {0};
+const char nadir_size_orbit_work[sizeof(nadir_orbit_work_t)] = {0};
+const char nadir_size_orbit_memory[sizeof(nadir_orbit_memory_t)] = {0};
 const char nadir_size_gravity_work[sizeof(nadir_gravity_work_t)] = {0};
 const char nadir_size_prop[sizeof(nadir_prop_t)] = {0};
 const char nadir_size_prop_cfg[sizeof(nadir_prop_cfg_t)] = {0};

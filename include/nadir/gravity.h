@@ -38,6 +38,20 @@
 extern "C" {
 #endif
 
+/**
+ * Working memory of one gravity-field evaluation: three orders of the
+ * recursion (Vbar, Wbar) and the sums, so that the orbit integrator can
+ * run an evaluation a few orders per call (src/core/gravity.c).
+ */
+typedef struct {
+    double v[3][NADIR_MAX_GRAVITY_DEGREE + 2];
+    double w[3][NADIR_MAX_GRAVITY_DEGREE + 2];
+    double x, y, z, rn, xt, yt, zt, rho2, rr;
+    double ax, ay, az, u;
+    int32_t degree, order, m, want_u;
+} nadir_gravity_work_t;
+
+
 #if NADIR_MAX_GRAVITY_DEGREE < 2
 #error "NADIR_MAX_GRAVITY_DEGREE must be at least 2"
 #endif

@@ -82,6 +82,18 @@
  * 9e-5 of the density, 0.25 m of the Sun's position, for a 500 km LEO at
  * 10 Hz); the flux and the shadow are evaluated at the object's position.
  *
+ * Memory: the state (nadir_state_t, about 1 kB) is the physical state
+ * only, copied and compared as a whole; the orbit integrator's memory
+ * (its history, nodes and caches, nadir_orbit_work_t) is part of the
+ * propagator, which is why nadir_prop_step takes p writable.  Why there:
+ * the API keeps its two objects, a state can be copied, saved and
+ * restored without its 3.5 kB of history, and the integrator needs no
+ * care: it continues only from the point it last gave out, bit for bit,
+ * and restarts by itself from any other state.  One propagator per
+ * propagated object: states of several objects stepped in turn on one
+ * propagator each restart the integrator (correct, but a start-up each
+ * step).
+ *
  * Time: the state's epoch advances in whole nanoseconds (nadir/time.h);
  * dt is rounded to 1 ns and the dynamics integrate exactly that length of
  * TT, so leap seconds never change the length of a step.
@@ -175,7 +187,109 @@ typedef struct {
     nadir_eop_t eop;          /**< Earth orientation */
 } nadir_prop_cfg_t;
 
-/** A prepared propagator: the checked spacecraft and derived constants. */
+/** Accelerations kept by the orbit integrator (8th order: nine). */
+#define NADIR_ORBIT_HISTORY 9
+/** Partial sums kept while the next cache grid point is computed. */
+#define NADIR_ORBIT_PRE_WORK 24
+
+/** Phase of the next node's evaluation (nadir_orbit_memory_t.next_phase). */
+typedef enum {
+    NADIR_ORBIT_NEXT_NONE = 0,    /**< not started (predicted at the next call) */
+    NADIR_ORBIT_NEXT_FIELD = 1,   /**< predicted; the gravity field in parts */
+    NADIR_ORBIT_NEXT_FORCES = 2,  /**< the field done; drag, radiation, third
+                                       bodies to add */
+    NADIR_ORBIT_NEXT_DONE = 3     /**< its acceleration is ready */
+} nadir_orbit_next_t;
+
+/** What the cache grid point in preparation holds (pre_holds). */
+#define NADIR_ORBIT_PRE_Q     UINT32_C(0x1)  /**< the matrix ICRF -> CIRS */
+#define NADIR_ORBIT_PRE_EPHEM UINT32_C(0x2)  /**< the Sun (and the Moon's series) */
+#define NADIR_ORBIT_PRE_MOON  UINT32_C(0x4)  /**< the Moon kept (third body) */
+
+/** What the environment kept at a node holds (env_valid). */
+#define NADIR_ORBIT_ENV_SUN     UINT32_C(0x1)  /**< the Sun and the Earth's rotation */
+#define NADIR_ORBIT_ENV_DENSITY UINT32_C(0x2)  /**< the density */
+
+/**
+ * The orbit integrator's memory and its slow-varying caches.  Zeroed by
+ * nadir_prop_init; it needs no other care: the integrator restarts its
+ * history by itself when the force model or the ICRF position/velocity
+ * of the state it is given no longer match the point it last gave out,
+ * or when a step would need more than NADIR_MAX_SUBSTEPS integrator steps.
+ *
+ * The integrator runs on its own grid of nodes, h_s apart; the state
+ * between nodes is interpolated from the two nodes around it.
+ */
+typedef struct {
+    uint32_t valid;                /**< history usable */
+    uint32_t substeps;             /**< integrator steps taken by the last call */
+    uint32_t force_sig;            /**< signature of the force model */
+    double h_s;                    /**< integrator step, s */
+    int64_t h_ns;                  /**< the same in ns (exact) */
+    int64_t t_ns;                  /**< epoch of the newest node (TT ns) */
+    double r_m[3], v_m_s[3];       /**< newest node (acceleration: f[last]) */
+    int64_t tp_ns;                 /**< epoch of the node before it */
+    double rp_m[3], vp_m_s[3], ap_m_s2[3];  /**< that node */
+    double f[NADIR_ORBIT_HISTORY][3];  /**< accelerations, oldest first */
+    double s1[3], s1c[3];          /**< first sum and its compensation */
+    double s2[3], s2c[3];          /**< second sum and its compensation */
+    /* the last point given out, bit for bit (a different state restarts) */
+    int64_t out_t_ns;
+    double out_r_m[3], out_v_m_s[3];
+    /* caches on a fixed time grid (results do not depend on call history) */
+    int64_t q_k;                   /**< grid index of q0 (q1 at q_k + 1) */
+    uint32_t q_valid;
+    double q0[3][3], q1[3][3];     /**< ICRF->CIRS at the grid points */
+    int64_t e_k;                   /**< grid index of the ephemeris pair */
+    uint32_t e_valid;
+    double sun0[6], sun1[6];       /**< Sun r, v at the grid points */
+    double moon0[6], moon1[6];     /**< Moon r, v at the grid points */
+    /* the next grid point, computed a part per call ahead of its use */
+    int64_t pre_k;                 /**< grid index being prepared */
+    uint32_t pre_part;             /**< parts done (0: not started) */
+    uint32_t pre_holds;            /**< NADIR_ORBIT_PRE_* */
+    double pre_q[3][3];            /**< ICRF->CIRS at pre_k */
+    double pre_sun[6], pre_moon[6];/**< Sun and Moon at pre_k */
+    double pre_work[NADIR_ORBIT_PRE_WORK]; /**< partial sums of the series */
+    /* the next node, evaluated a part per call ahead of its use: its
+     * predicted point, its environment and its acceleration (the gravity
+     * field's part runs on nadir_orbit_work_t.field) */
+    uint32_t next_phase;           /**< nadir_orbit_next_t */
+    int32_t next_err;              /**< first error of its evaluation */
+    uint32_t next_flags;           /**< flags raised by its evaluation */
+    uint32_t next_have_density;
+    double next_r_m[3], next_v_m_s[3], next_a_m_s2[3];
+    double next_rot[3][3];         /**< ICRF -> ITRS */
+    double next_w_earth[3], next_sun_m[3], next_moon_m[3], next_density_kg_m3;
+    /* the environment at the two nodes (index 0: the older), for the
+     * attitude torques between them (NADIR_ORBIT_ENV_*) */
+    uint32_t env_valid[2];
+    double env_sun_m[2][3];        /**< geocentric Sun, ICRF */
+    double env_w_earth[3];         /**< Earth rotation vector, ICRF (newest) */
+    double env_rho_kg_m3[2];       /**< density at the node */
+} nadir_orbit_memory_t;
+
+/**
+ * The orbit integrator's working memory, part of the propagator (why:
+ * nadir/prop.h, "Memory").  `memory` and `field` are what the next step
+ * continues from; `saved`, `saved_field` and `saved_parts` are the scratch
+ * of the step in progress: both as they were before it, when it changes
+ * them, put back when the step is refused.
+ */
+typedef struct {
+    nadir_orbit_memory_t memory;        /**< history, nodes, caches */
+    nadir_gravity_work_t field;         /**< the next node's gravity field
+                                             (used while next_phase is
+                                             FIELD or FORCES) */
+    nadir_orbit_memory_t saved;         /**< memory before the step (scratch) */
+    nadir_gravity_work_t saved_field;   /**< field before the step (scratch) */
+    uint32_t saved_parts;               /**< 1: the step saved them (scratch) */
+} nadir_orbit_work_t;
+
+/**
+ * A prepared propagator: the checked spacecraft, derived constants, and
+ * the orbit integrator's working memory (the last member).
+ */
 typedef struct {
     nadir_sc_t sc;                 /**< copy of the spacecraft */
     nadir_prop_cfg_t cfg;          /**< copy of the configuration */
@@ -189,6 +303,7 @@ typedef struct {
     double surf_cpxn[NADIR_MAX_SURFACES][3];
     /** per wheel: 1 / J_n */
     double wheel_inv_j[NADIR_MAX_WHEELS];
+    nadir_orbit_work_t work;       /**< the orbit integrator's memory */
 } nadir_prop_t;
 
 /**
@@ -312,18 +427,18 @@ nadir_status_t nadir_state_init(nadir_state_t *s, const nadir_prop_t *p,
  *          NADIR_ERESULT  the step's result would leave the envelope (a
  *                         non-finite value, |r|, |v|, |w| or a wheel speed
  *                         beyond its limit): nothing of it is written.
- *          On a negative return from the checks of the inputs nothing at
- *          all is written (the whole of *s is unchanged).  After a model
- *          error or NADIR_ERESULT the physical state is untouched (every
- *          member but `orbit`), and the orbit integrator's memory is
- *          marked for a restart (s->orbit.valid = 0; its caches stay
- *          valid): the next step starts it again from the state.
- *          Why not the whole state: the integrator advances its history in
- *          place, and a copy of it (~4 kB) per step to restore it would
- *          cost more than the step's checks.
+ *          On a negative return nothing at all is written: *s and *p are
+ *          as they were (but for the scratch p->work.saved*), whether the
+ *          inputs were refused, a model failed, or the result was
+ *          (NADIR_ERESULT): the integrator saves what the step changes of
+ *          its memory before it changes it and puts it back on a refusal.
+ *          A step without an integrator step (most steps at 10 Hz) saves
+ *          nothing; one with an integrator step or a restart saves the
+ *          memory and the field's working memory (3.5 kB), about 3 % of
+ *          such a step (docs/performance.md).
  * Notes:   the body rate is read from att[ICRF].w_rad_s (ICRF axes).
  */
-nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
+nadir_status_t nadir_prop_step(nadir_prop_t *p, nadir_state_t *s,
                                const nadir_env_t *env, const nadir_cmd_t *cmd,
                                double dt_s);
 
@@ -339,13 +454,27 @@ nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
  * Given:   p     prepared propagator
  *          s     state; its epoch and ICRF position/velocity are read
  *          dt_s  the step the loop will use, s, > 0
- * Returned: s    s->orbit only (the physical state is not written)
+ * Returned: p    p->work only (the integrator's memory)
  * Returns: NADIR_OK (also when the configuration has no orbit forces:
  *          nothing to start); NADIR_EINVAL and NADIR_ERANGE as
- *          nadir_prop_step for the step and the state (nothing written);
- *          a model error, and then s->orbit is marked for a restart.
+ *          nadir_prop_step for the step and the state; a model error.
+ *          On error p is as it was (but for the scratch p->work.saved*).
  */
-nadir_status_t nadir_prop_start(const nadir_prop_t *p, nadir_state_t *s, double dt_s);
+nadir_status_t nadir_prop_start(nadir_prop_t *p, const nadir_state_t *s, double dt_s);
+
+/**
+ * Change the torque selection of a prepared propagator, keeping the orbit
+ * integrator's history (the torques are not part of the orbit's force
+ * model).  For a step without the environment-driven torques when their
+ * environment is missing, and back.
+ *
+ * Given:   torques  NADIR_TORQUE_* mask
+ * Returned: p       p->cfg.torques; the next node's evaluation is
+ *                   started again if the aerodynamic or radiation bit
+ *                   changed (what its environment holds depends on them)
+ * Returns: NADIR_OK; NADIR_EINVAL (NULL, unknown bits; p unchanged).
+ */
+nadir_status_t nadir_prop_set_torques(nadir_prop_t *p, uint32_t torques);
 
 /**
  * Body rate relative to ICRF in Body axes, from a state's ICRF attitude.

@@ -116,9 +116,9 @@ static void central(const nadir_prop_t *p, const double r[3], double a[3])
  * and keep e (evaluated at the node, or at its predicted point, which is
  * ~1e-6 m away) in slot 1, with the density at r when the attitude's
  * aerodynamic torque needs one and the forces did not compute it. */
-static void keep_node_env(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, nadir_orbit_force_env_t *e, const double r[3])
+static void keep_node_env(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m, nadir_orbit_force_env_t *e, const double r[3])
 {
-    uint32_t bits = (c->need_sun && c->need_itrs) ? 1u : 0u;
+    uint32_t bits = (c->need_sun && c->need_itrs) ? NADIR_ORBIT_ENV_SUN : 0u;
     m->env_valid[0] = m->env_valid[1];
     memcpy(m->env_sun_m[0], m->env_sun_m[1], sizeof m->env_sun_m[0]);
     m->env_rho_kg_m3[0] = m->env_rho_kg_m3[1];
@@ -132,7 +132,7 @@ static void keep_node_env(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, nadir_orbi
         memcpy(m->env_w_earth, e->w_icrf, sizeof e->w_icrf);
         if (e->have_rho) {
             m->env_rho_kg_m3[1] = e->rho;
-            bits |= 2u;
+            bits |= NADIR_ORBIT_ENV_DENSITY;
         }
     }
     m->env_valid[1] = bits;
@@ -140,7 +140,7 @@ static void keep_node_env(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, nadir_orbi
 
 /* The start node's acceleration and environment (a frame of its own, off
  * the start-up's deepest path). */
-NADIR_NOINLINE static void start_node(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, const double r0[3],
+NADIR_NOINLINE static void start_node(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m, const double r0[3],
                                       const double v0[3])
 {
     nadir_orbit_force_env_t e;
@@ -156,7 +156,7 @@ NADIR_NOINLINE static void start_node(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m
  * by integrating backwards, then the sums from the corrector formulas at
  * the start point:
  *   s1_0 = v_0 / h - sum wv f,   S2_0 = r_0 / h^2 - sum wp f + s1_0. */
-NADIR_NOINLINE static void gj_start(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, const double r0[3],
+NADIR_NOINLINE static void gj_start(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m, const double r0[3],
                                     const double v0[3], int64_t h_ns, double wmax)
 {
     double y[6], sub, h = (double)h_ns / (double)NADIR_ORBIT_NS_PER_S;
@@ -187,7 +187,7 @@ NADIR_NOINLINE static void gj_start(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, 
     m->h_s = h;
     m->h_ns = h_ns;
     m->t_ns = c->t0.tt_ns;
-    m->pend = 0;
+    m->next_phase = NADIR_ORBIT_NEXT_NONE;
     memcpy(m->r_m, r0, sizeof m->r_m);
     memcpy(m->v_m_s, v0, sizeof m->v_m_s);
 }
@@ -197,7 +197,7 @@ NADIR_NOINLINE static void gj_start(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, 
  * evaluate, in phases that the caller may spread over several calls
  * (the node's time is known as soon as the newest node is, and so is the
  * predicted point):
- *   gj_predict      P, and the environment at the new node (m->pend = 1)
+ *   gj_predict      P, and the environment at the new node (-> NADIR_ORBIT_NEXT_FIELD)
  *   gj_pend_work    the gravity field a few orders at a time (-> 2), then
  *                   drag, radiation and third bodies (-> 3)
  *   gj_correct      C, and the central term at the corrected point
@@ -210,131 +210,131 @@ NADIR_NOINLINE static void gj_start(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, 
  * of the phases are kept with the node and reported by the call that
  * corrects it, so a result never depends on how the phases were spread.
  */
-static void env_keep(nadir_orbit_mem_t *m, const nadir_orbit_force_env_t *e)
+static void env_keep(nadir_orbit_memory_t *m, const nadir_orbit_force_env_t *e)
 {
-    memcpy(m->pend_rot, e->r, sizeof m->pend_rot);
-    memcpy(m->pend_w, e->w_icrf, sizeof m->pend_w);
-    memcpy(m->pend_sun, e->sun, sizeof m->pend_sun);
-    memcpy(m->pend_moon, e->moon, sizeof m->pend_moon);
-    m->pend_rho = e->rho;
-    m->pend_have_rho = (uint32_t)e->have_rho;
+    memcpy(m->next_rot, e->r, sizeof m->next_rot);
+    memcpy(m->next_w_earth, e->w_icrf, sizeof m->next_w_earth);
+    memcpy(m->next_sun_m, e->sun, sizeof m->next_sun_m);
+    memcpy(m->next_moon_m, e->moon, sizeof m->next_moon_m);
+    m->next_density_kg_m3 = e->rho;
+    m->next_have_density = (uint32_t)e->have_rho;
 }
 
-static void env_back(const nadir_orbit_mem_t *m, nadir_orbit_force_env_t *e)
+static void env_back(const nadir_orbit_memory_t *m, nadir_orbit_force_env_t *e)
 {
-    memcpy(e->r, m->pend_rot, sizeof e->r);
-    memcpy(e->w_icrf, m->pend_w, sizeof e->w_icrf);
-    memcpy(e->sun, m->pend_sun, sizeof e->sun);
-    memcpy(e->moon, m->pend_moon, sizeof e->moon);
-    e->rho = m->pend_rho;
-    e->have_rho = (int)m->pend_have_rho;
+    memcpy(e->r, m->next_rot, sizeof e->r);
+    memcpy(e->w_icrf, m->next_w_earth, sizeof e->w_icrf);
+    memcpy(e->sun, m->next_sun_m, sizeof e->sun);
+    memcpy(e->moon, m->next_moon_m, sizeof e->moon);
+    e->rho = m->next_density_kg_m3;
+    e->have_rho = (int)m->next_have_density;
 }
 
 /* Around each phase: the call's error and flags aside, the node's own in
  * their place (pend_leave swaps them back). */
-static void pend_enter(nadir_orbit_ctx_t *c, const nadir_orbit_mem_t *m, nadir_status_t *err,
+static void pend_enter(nadir_orbit_ctx_t *c, const nadir_orbit_memory_t *m, nadir_status_t *err,
                        uint32_t *flags)
 {
     *err = c->err;
     *flags = c->flags;
-    c->err = (nadir_status_t)m->pend_err;
-    c->flags = m->pend_flags;
+    c->err = (nadir_status_t)m->next_err;
+    c->flags = m->next_flags;
 }
 
-static void pend_leave(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, nadir_status_t err, uint32_t flags)
+static void pend_leave(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m, nadir_status_t err, uint32_t flags)
 {
-    m->pend_err = (int32_t)c->err;
-    m->pend_flags = c->flags;
+    m->next_err = (int32_t)c->err;
+    m->next_flags = c->flags;
     c->err = err;
     c->flags = flags;
 }
 
-NADIR_NOINLINE static void gj_predict(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
+NADIR_NOINLINE static void gj_predict(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m)
 {
     double h = m->h_s, tmp[3], ri[3];
     double off = (double)(m->t_ns + m->h_ns - c->t0.tt_ns) / (double)NADIR_ORBIT_NS_PER_S;
     nadir_status_t err;
     uint32_t flags;
     nadir_orbit_force_env_t e;
-    m->pend_err = (int32_t)NADIR_OK;
-    m->pend_flags = 0;
+    m->next_err = (int32_t)NADIR_OK;
+    m->next_flags = 0;
     pend_enter(c, m, &err, &flags);
     /* P: predict from the sums at n and f_{n-8..n} */
     weigh(gj_pos_pred, m->f, tmp);
-    nadir_vec3_axpy(m->s2, 1.0, tmp, m->pend_r_m);
-    nadir_vec3_scale(m->pend_r_m, h * h, m->pend_r_m);
+    nadir_vec3_axpy(m->s2, 1.0, tmp, m->next_r_m);
+    nadir_vec3_scale(m->next_r_m, h * h, m->next_r_m);
     weigh(gj_vel_pred, m->f, tmp);
-    nadir_vec3_axpy(m->s1, 1.0, tmp, m->pend_v_m_s);
-    nadir_vec3_scale(m->pend_v_m_s, h, m->pend_v_m_s);
+    nadir_vec3_axpy(m->s1, 1.0, tmp, m->next_v_m_s);
+    nadir_vec3_scale(m->next_v_m_s, h, m->next_v_m_s);
     /* the environment at the new node */
     nadir_orbit_env_at(c, off, &e);
     e.rho = 0.0;
     e.have_rho = 0;
     env_keep(m, &e);
-    m->pend = 2;
+    m->next_phase = NADIR_ORBIT_NEXT_FORCES;
     if (c->p->cfg.gravity == NADIR_GRAVITY_FIELD && c->err == NADIR_OK) {
-        nadir_mat3_mul_vec(e.r, m->pend_r_m, ri);
-        fail(c, nadir_gravity_work_begin(&m->gwork, &c->p->cfg.field, c->p->cfg.degree,
+        nadir_mat3_mul_vec(e.r, m->next_r_m, ri);
+        fail(c, nadir_gravity_work_begin(c->gw, &c->p->cfg.field, c->p->cfg.degree,
                                          c->p->cfg.degree, ri, 0));
-        m->pend = 1;
+        m->next_phase = NADIR_ORBIT_NEXT_FIELD;
     }
     pend_leave(c, m, err, flags);
 }
 
 /* The next phase of the node's evaluation, up to about `terms` terms of
  * the field; 1 when the acceleration is complete. */
-NADIR_NOINLINE static int gj_pend_work(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, int terms)
+NADIR_NOINLINE static int gj_pend_work(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m, int terms)
 {
     nadir_status_t err;
     uint32_t flags;
     pend_enter(c, m, &err, &flags);
-    if (m->pend == 1) {
+    if (m->next_phase == NADIR_ORBIT_NEXT_FIELD) {
         /* whole orders until about `terms` terms of the field are in */
         int n, done = c->err != NADIR_OK, left = terms;
         for (n = 0; n <= NADIR_MAX_GRAVITY_DEGREE && !done && left > 0; n++) {
-            left -= m->gwork.degree - m->gwork.m + 1;
-            done = nadir_gravity_work_run(&m->gwork, &c->p->cfg.field, 1);
+            left -= c->gw->degree - c->gw->m + 1;
+            done = nadir_gravity_work_run(c->gw, &c->p->cfg.field, 1);
         }
         if (done) {
-            m->pend = 2;
+            m->next_phase = NADIR_ORBIT_NEXT_FORCES;
         }
-    } else if (m->pend == 2) {
+    } else if (m->next_phase == NADIR_ORBIT_NEXT_FORCES) {
         const nadir_prop_cfg_t *cfg = &c->p->cfg;
-        double ri[3] = {0.0, 0.0, 0.0}, ai[3], *a = m->pend_a_m_s2;
+        double ri[3] = {0.0, 0.0, 0.0}, ai[3], *a = m->next_a_m_s2;
         nadir_orbit_force_env_t e;
         env_back(m, &e);
         if (c->need_itrs) {
-            nadir_mat3_mul_vec(e.r, m->pend_r_m, ri);
+            nadir_mat3_mul_vec(e.r, m->next_r_m, ri);
         }
         if (c->err != NADIR_OK) {
             a[0] = a[1] = a[2] = 0.0;
         } else if (cfg->gravity == NADIR_GRAVITY_FIELD) {
-            nadir_gravity_work_finish(&m->gwork, &cfg->field, ai, NULL);
+            nadir_gravity_work_finish(c->gw, &cfg->field, ai, NULL);
             nadir_mat3_tmul_vec(e.r, ai, a);
-            nadir_orbit_accel_rest(c, &e, m->pend_r_m, m->pend_v_m_s, ri, a);
+            nadir_orbit_accel_rest(c, &e, m->next_r_m, m->next_v_m_s, ri, a);
         } else {
-            nadir_status_t st = nadir_orbit_accel_gravity(c, &e, m->pend_r_m, ri, a);
+            nadir_status_t st = nadir_orbit_accel_gravity(c, &e, m->next_r_m, ri, a);
             fail(c, st);
             if (st == NADIR_OK) {
-                nadir_orbit_accel_rest(c, &e, m->pend_r_m, m->pend_v_m_s, ri, a);
+                nadir_orbit_accel_rest(c, &e, m->next_r_m, m->next_v_m_s, ri, a);
             }
         }
         env_keep(m, &e);
-        m->pend = 3;
+        m->next_phase = NADIR_ORBIT_NEXT_DONE;
     }
     pend_leave(c, m, err, flags);
-    return m->pend == 3;
+    return m->next_phase == NADIR_ORBIT_NEXT_DONE;
 }
 
-NADIR_NOINLINE static void gj_correct(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
+NADIR_NOINLINE static void gj_correct(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m)
 {
     double h = m->h_s, tmp[3], fp[3], s1[3], s1c[3], pert[3], cen[3], r[3], v[3];
     nadir_orbit_force_env_t e;
     int i;
-    fail(c, (nadir_status_t)m->pend_err);
-    c->flags |= m->pend_flags;
-    memcpy(fp, m->pend_a_m_s2, sizeof fp);
-    memcpy(r, m->pend_r_m, sizeof r);
+    fail(c, (nadir_status_t)m->next_err);
+    c->flags |= m->next_flags;
+    memcpy(fp, m->next_a_m_s2, sizeof fp);
+    memcpy(r, m->next_r_m, sizeof r);
     central(c->p, r, cen);
     nadir_vec3_axpy(fp, -1.0, cen, pert);
     /* the newest node becomes the older end of the interval */
@@ -366,14 +366,14 @@ NADIR_NOINLINE static void gj_correct(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m
     memcpy(m->v_m_s, v, sizeof v);
     env_back(m, &e);
     keep_node_env(c, m, &e, r);
-    m->pend = 0;
+    m->next_phase = NADIR_ORBIT_NEXT_NONE;
 }
 
 /* The phases of the next node's evaluation not yet done, all of them. */
-static void gj_pend_finish(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
+static void gj_pend_finish(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m)
 {
     int n;
-    if (m->pend == 0) {
+    if (m->next_phase == NADIR_ORBIT_NEXT_NONE) {
         gj_predict(c, m);
     }
     for (n = 0; n < 3; n++) {                     /* the field, the other forces */
@@ -384,7 +384,7 @@ static void gj_pend_finish(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
 }
 
 /* A whole step: the phases not yet done, then the correction. */
-static void gj_step(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
+static void gj_step(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m)
 {
     gj_pend_finish(c, m);
     gj_correct(c, m);
@@ -396,7 +396,7 @@ static void gj_step(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
  * at most (r^(6) ~ n^6 r on a near-circular orbit of mean motion n):
  * 1e-8 m for a 500 km LEO at 10 Hz calls (18 s nodes); the velocity and the
  * acceleration come from its derivatives. */
-NADIR_NOINLINE static void interp_node(const nadir_orbit_mem_t *m, int64_t t_ns,
+NADIR_NOINLINE static void interp_node(const nadir_orbit_memory_t *m, int64_t t_ns,
                                       double r[3], double v[3], double a[3])
 {
     double h = m->h_s, s, s2, s3, s4, s5, b[6], d[6], dd[6];
@@ -479,7 +479,7 @@ static int free_flight(const nadir_prop_t *p)
 }
 
 /* Nodes beyond the newest one needed to reach t_ns (0 if it is behind). */
-static int64_t nodes_to(const nadir_orbit_mem_t *m, int64_t t_ns)
+static int64_t nodes_to(const nadir_orbit_memory_t *m, int64_t t_ns)
 {
     int64_t span = t_ns - m->t_ns;
     if (span <= 0) {
@@ -491,7 +491,7 @@ static int64_t nodes_to(const nadir_orbit_mem_t *m, int64_t t_ns)
 /* Start the history at (c->t0, r0, v0) on a grid planned for calls of
  * span_ns (NADIR_FLAG_ORBIT_START, and NADIR_FLAG_SUBSTEP_CAP if the plan
  * was capped). */
-static inline nadir_status_t restart(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, const double r0[3],
+static inline nadir_status_t restart(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m, const double r0[3],
                                      const double v0[3], int64_t span_ns)
 {
     double wmax = max_rate(c->p->gm_central_m3_s2, r0, v0);
@@ -506,41 +506,94 @@ static inline nadir_status_t restart(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m,
     return NADIR_OK;
 }
 
-nadir_status_t nadir_orbit_advance(const nadir_prop_t *p,
-                                   nadir_orbit_mem_t *mem, nadir_time_t t0,
-                                   const double r0[3], const double v0[3],
-                                   double dt, double r1[3], double v1[3],
-                                   double a1[3], uint32_t *flags)
+/* Whether the history continues from (t0, r0, v0): the point it last gave
+ * out, bit for bit, with the same force model. */
+static int continues(const nadir_prop_t *p, const nadir_orbit_memory_t *m, nadir_time_t t0,
+                     const double r0[3], const double v0[3])
 {
-    nadir_orbit_ctx_t c;
+    return m->valid && m->force_sig == p->force_sig && m->out_t_ns == t0.tt_ns
+           && memcmp(m->out_r_m, r0, sizeof m->out_r_m) == 0
+           && memcmp(m->out_v_m_s, v0, sizeof m->out_v_m_s) == 0;
+}
+
+/* The opening shared by nadir_orbit_advance and nadir_orbit_start: 1 when
+ * there is no orbit force (nothing to integrate; the history is marked
+ * unused), else 0 with the end t1 of a call of dt from t0 and c ready.
+ * With need != NULL (a step): *need the integrator steps to t1 when the
+ * history continues from (t0, r0, v0), else -1 (a restart); the work is
+ * saved unless the call changes nothing of it (no integrator step).
+ * Without (a start): always saved.  A negative *st: refused. */
+static int opening(nadir_orbit_ctx_t *c, const nadir_prop_t *p, nadir_orbit_work_t *w,
+                   nadir_time_t t0, const double r0[3], const double v0[3], double dt,
+                   nadir_time_t *t1, int64_t *need, nadir_status_t *st)
+{
+    *st = NADIR_OK;
+    if (free_flight(p)) {
+        if (w->memory.valid) {
+            nadir_orbit_save(w);
+            w->memory.valid = 0;
+        }
+        return 1;
+    }
+    if (nadir_time_add(t0, dt, t1, NULL) != NADIR_OK || t1->tt_ns <= t0.tt_ns) {
+        *st = NADIR_EINVAL;
+        return 0;
+    }
+    if (need != NULL) {
+        *need = -1;
+        if (continues(p, &w->memory, t0, r0, v0)) {
+            *need = nodes_to(&w->memory, t1->tt_ns);
+            if (*need > (int64_t)NADIR_MAX_SUBSTEPS) {
+                *need = -1;
+            }
+        }
+    }
+    if (need == NULL || *need != 0) {
+        nadir_orbit_save(w);
+    }
+    nadir_orbit_setup(c, p, w, t0);
+    *st = c->err;
+    return 0;
+}
+
+/* The closing shared by both: the history valid and the point given out
+ * (t, r, v) recorded. */
+static void closing(const nadir_prop_t *p, nadir_orbit_memory_t *m, int64_t t_ns,
+                    const double r[3], const double v[3], uint32_t nodes)
+{
+    m->valid = 1;
+    m->substeps = nodes;
+    m->force_sig = p->force_sig;
+    m->out_t_ns = t_ns;
+    memcpy(m->out_r_m, r, sizeof m->out_r_m);
+    memcpy(m->out_v_m_s, v, sizeof m->out_v_m_s);
+}
+
+nadir_status_t nadir_orbit_advance(const nadir_prop_t *p, nadir_orbit_work_t *w,
+                                   nadir_orbit_ctx_t *c, nadir_time_t t0,
+                                   const double r0[3], const double v0[3], double dt,
+                                   double r1[3], double v1[3], double a1[3],
+                                   uint32_t *nodes, uint32_t *flags)
+{
+    nadir_orbit_memory_t *mem = &w->memory;
     double r[3], v[3], a[3];
     nadir_time_t t1;
+    nadir_status_t st;
     int64_t need = 0;
     int64_t k;
-    int cont;
-    if (free_flight(p)) {
+    *nodes = 0;
+    /* a call without an integrator step changes nothing here */
+    if (opening(c, p, w, t0, r0, v0, dt, &t1, &need, &st)) {
         nadir_vec3_axpy(r0, dt, v0, r1);
         memcpy(v1, v0, 3 * sizeof(double));
         a1[0] = a1[1] = a1[2] = 0.0;
-        mem->valid = 0;
         return NADIR_OK;
     }
-    if (nadir_time_add(t0, dt, &t1, NULL) != NADIR_OK || t1.tt_ns <= t0.tt_ns) {
-        return NADIR_EINVAL;
+    if (st != NADIR_OK) {
+        return st;
     }
-    nadir_orbit_setup(&c, p, mem, t0);
-    if (c.err != NADIR_OK) {
-        return c.err;
-    }
-    cont = mem->valid && mem->force_sig == p->force_sig && mem->out_t_ns == t0.tt_ns
-           && memcmp(mem->out_r_m, r0, sizeof mem->out_r_m) == 0
-           && memcmp(mem->out_v_m_s, v0, sizeof mem->out_v_m_s) == 0;
-    if (cont) {
-        need = nodes_to(mem, t1.tt_ns);
-        cont = need <= (int64_t)NADIR_MAX_SUBSTEPS;
-    }
-    if (!cont) {
-        nadir_status_t st = restart(&c, mem, r0, v0, t1.tt_ns - t0.tt_ns);
+    if (need < 0) {
+        st = restart(c, mem, r0, v0, t1.tt_ns - t0.tt_ns);
         if (st != NADIR_OK) {
             return st;
         }
@@ -549,71 +602,72 @@ nadir_status_t nadir_orbit_advance(const nadir_prop_t *p,
             return NADIR_ERANGE;     /* cannot happen: plan_step caps it */
         }
     }
-    for (k = 0; k < need && c.err == NADIR_OK; k++) {   /* bound: NADIR_MAX_SUBSTEPS */
-        gj_step(&c, mem);
+    for (k = 0; k < need && c->err == NADIR_OK; k++) {   /* bound: NADIR_MAX_SUBSTEPS */
+        gj_step(c, mem);
     }
-    /* Work ahead, a part per call.  When most calls take no integrator
-     * step: a call that took one does nothing more; the others evaluate the
-     * next node (its prediction and environment, the field a few orders at
-     * a time, the other forces), then a part of the next cache grid point.
-     * When most calls take steps: a part of the grid point every call. */
-    if (c.err == NADIR_OK) {
-        if (mem->h_ns >= 4 * (t1.tt_ns - t0.tt_ns)) {
-            if (need == 0) {
-                if (mem->pend == 0) {
-                    gj_predict(&c, mem);
-                } else if (mem->pend < 3) {
-                    (void)gj_pend_work(&c, mem, NADIR_ORBIT_FIELD_TERMS);
-                } else {
-                    nadir_orbit_pre_advance(&c, mem);
-                }
-            }
-        } else {
-            nadir_orbit_pre_advance(&c, mem);
-        }
-    }
-    if (c.err != NADIR_OK) {
-        mem->valid = 0;
-        return c.err;
+    if (c->err != NADIR_OK) {
+        return c->err;
     }
     interp_node(mem, t1.tt_ns, r, v, a);
     if (!nadir_body_finite(r, 3) || !nadir_body_finite(v, 3) || !nadir_body_finite(a, 3)) {
-        mem->valid = 0;
         return NADIR_ERANGE;
     }
-    mem->valid = 1;
-    mem->substeps = (uint32_t)need;
-    mem->force_sig = p->force_sig;
-    mem->out_t_ns = t1.tt_ns;
-    memcpy(mem->out_r_m, r, sizeof r);
-    memcpy(mem->out_v_m_s, v, sizeof v);
     memcpy(r1, r, sizeof r);
     memcpy(v1, v, sizeof v);
     memcpy(a1, a, sizeof a);
+    *nodes = (uint32_t)need;
     if (flags != NULL) {
-        *flags |= c.flags;
+        *flags |= c->flags;
     }
     return NADIR_OK;
 }
 
-nadir_status_t nadir_orbit_start(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
+void nadir_orbit_commit(const nadir_prop_t *p, nadir_orbit_work_t *w, nadir_orbit_ctx_t *c,
+                        nadir_time_t t1, const double r1[3], const double v1[3],
+                        uint32_t nodes)
+{
+    nadir_orbit_memory_t *mem = &w->memory;
+    if (free_flight(p)) {
+        return;
+    }
+    closing(p, mem, t1.tt_ns, r1, v1, nodes);
+    /* Work ahead, a part per call.  When most calls take no integrator
+     * step: a call that took one does nothing more; the others evaluate the
+     * next node (its prediction and environment, the field a few orders at
+     * a time, the other forces), then a part of the next cache grid point.
+     * When most calls take steps: a part of the grid point every call.
+     * Errors of the node's evaluation are kept with it (next_err); a part
+     * of the grid point that fails is abandoned and done again when the
+     * grid point is loaded, where its error is reported. */
+    if (mem->h_ns >= 4 * (t1.tt_ns - c->t0.tt_ns)) {
+        if (nodes == 0) {
+            if (mem->next_phase == NADIR_ORBIT_NEXT_NONE) {
+                gj_predict(c, mem);
+            } else if (mem->next_phase < NADIR_ORBIT_NEXT_DONE) {
+                (void)gj_pend_work(c, mem, NADIR_ORBIT_FIELD_TERMS);
+            } else {
+                nadir_orbit_pre_advance(c, mem);
+            }
+        }
+    } else {
+        nadir_orbit_pre_advance(c, mem);
+    }
+}
+
+nadir_status_t nadir_orbit_start(const nadir_prop_t *p, nadir_orbit_work_t *w,
                                  nadir_time_t t0, const double r0[3],
                                  const double v0[3], double dt, uint32_t *flags)
 {
     nadir_orbit_ctx_t c;
+    nadir_orbit_memory_t *mem = &w->memory;
     nadir_time_t t1;
     nadir_status_t st;
     int n;
-    if (free_flight(p)) {
-        mem->valid = 0;
+    if (opening(&c, p, w, t0, r0, v0, dt, &t1, NULL, &st)) {
         return NADIR_OK;
     }
-    if (nadir_time_add(t0, dt, &t1, NULL) != NADIR_OK || t1.tt_ns <= t0.tt_ns) {
-        return NADIR_EINVAL;
-    }
-    nadir_orbit_setup(&c, p, mem, t0);
-    if (c.err != NADIR_OK) {
-        return c.err;
+    if (st != NADIR_OK) {
+        return st;
     }
     st = restart(&c, mem, r0, v0, t1.tt_ns - t0.tt_ns);
     if (st != NADIR_OK) {
@@ -624,17 +678,36 @@ nadir_status_t nadir_orbit_start(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
         nadir_orbit_pre_advance(&c, mem);
     }
     if (c.err != NADIR_OK) {
-        mem->valid = 0;
         return c.err;
     }
-    mem->valid = 1;
-    mem->substeps = 0;
-    mem->force_sig = p->force_sig;
-    mem->out_t_ns = t0.tt_ns;
-    memcpy(mem->out_r_m, r0, sizeof mem->out_r_m);
-    memcpy(mem->out_v_m_s, v0, sizeof mem->out_v_m_s);
+    closing(p, mem, t0.tt_ns, r0, v0, 0);
     if (flags != NULL) {
         *flags |= c.flags;
     }
     return NADIR_OK;
+}
+
+void nadir_orbit_save(nadir_orbit_work_t *w)
+{
+    if (w->saved_parts == 0u) {
+        w->saved = w->memory;
+        w->saved_field = w->field;
+        w->saved_parts = 1u;
+    }
+}
+
+void nadir_orbit_rollback(nadir_orbit_work_t *w)
+{
+    if (w->saved_parts != 0u) {
+        w->memory = w->saved;
+        w->field = w->saved_field;
+    }
+    w->saved_parts = 0u;
+}
+
+void nadir_orbit_forget_next(nadir_orbit_work_t *w)
+{
+    w->memory.next_phase = NADIR_ORBIT_NEXT_NONE;
+    w->memory.env_valid[0] = w->memory.env_valid[1] = 0u;
+    w->memory.pre_part = 0;
 }

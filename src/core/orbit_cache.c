@@ -53,7 +53,7 @@ static void part_range(int j, int n, int total, int *k0, int *k1)
 
 /* One part of the grid point m->pre_k; a failed check abandons it (the
  * refresh then evaluates directly and reports the error). */
-static void pre_part(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
+static void pre_part(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m)
 {
     int j = (int)m->pre_part, k0, k1, i, q_on, eph;
     double j1, j2, t = 0.0, d = 0.0;
@@ -62,15 +62,16 @@ static void pre_part(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
         for (i = 0; i < NADIR_ORBIT_PRE_WORK; i++) {
             m->pre_work[i] = 0.0;
         }
-        m->pre_what = (c->need_itrs ? 1u : 0u) | ((c->need_sun || c->need_moon) ? 2u : 0u)
-                      | (c->need_moon ? 4u : 0u);
+        m->pre_holds = (c->need_itrs ? NADIR_ORBIT_PRE_Q : 0u)
+                      | ((c->need_sun || c->need_moon) ? NADIR_ORBIT_PRE_EPHEM : 0u)
+                      | (c->need_moon ? NADIR_ORBIT_PRE_MOON : 0u);
     }
-    q_on = (m->pre_what & 1u) != 0;
-    eph = (m->pre_what & 2u) != 0;
+    q_on = (m->pre_holds & NADIR_ORBIT_PRE_Q) != 0;
+    eph = (m->pre_holds & NADIR_ORBIT_PRE_EPHEM) != 0;
     if ((q_on && nadir_earth_centuries(j1, j2, &t) != NADIR_OK)
         || (eph && nadir_ephem_days(j1, j2, &d) != NADIR_OK)) {
         m->pre_part = 0;            /* abandoned: the refresh evaluates */
-        m->pre_what = 0u;
+        m->pre_holds = 0u;
         return;
     }
     if (j < PRE_Q_PARTS) {
@@ -100,7 +101,7 @@ static void pre_part(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
             if (nadir_earth_cirs_from_xys(x + c->p->cfg.eop.dx_rad, y + c->p->cfg.eop.dy_rad,
                                           s, m->pre_q) != NADIR_OK) {
                 m->pre_part = 0;
-                m->pre_what = 0u;
+                m->pre_holds = 0u;
                 return;
             }
         }
@@ -109,7 +110,7 @@ static void pre_part(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
                                     &m->pre_moon[3]);
             nadir_ephem_sun_finish(&m->pre_work[PRE_EMB_ACC], m->pre_moon, &m->pre_moon[3],
                                    m->pre_sun, &m->pre_sun[3]);
-            if ((m->pre_what & 4u) == 0u) {
+            if ((m->pre_holds & NADIR_ORBIT_PRE_MOON) == 0u) {
                 memset(m->pre_moon, 0, sizeof m->pre_moon);
             }
         }
@@ -118,7 +119,7 @@ static void pre_part(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
 }
 
 /* The grid point the caches will load next, if they are in use. */
-static int pre_target(const nadir_orbit_ctx_t *c, const nadir_orbit_mem_t *m, int64_t *k)
+static int pre_target(const nadir_orbit_ctx_t *c, const nadir_orbit_memory_t *m, int64_t *k)
 {
     int q_use = c->need_itrs, e_use = c->need_sun || c->need_moon;
     if ((!q_use && !e_use) || (q_use && !m->q_valid) || (e_use && !m->e_valid)
@@ -130,7 +131,7 @@ static int pre_target(const nadir_orbit_ctx_t *c, const nadir_orbit_mem_t *m, in
 }
 
 /* Do one part of the next grid point (none left: nothing). */
-void nadir_orbit_pre_advance(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
+void nadir_orbit_pre_advance(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m)
 {
     int64_t k;
     if (!pre_target(c, m, &k)) {
@@ -147,10 +148,10 @@ void nadir_orbit_pre_advance(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m)
 
 /* Complete grid point k now if it is the one in preparation: 1 if its
  * values are ready in m->pre_*. */
-static int pre_ready(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, int64_t k, uint32_t what)
+static int pre_ready(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m, int64_t k, uint32_t what)
 {
     int n;
-    if (m->pre_k != k || m->pre_part == 0 || (m->pre_what & what) != what) {
+    if (m->pre_k != k || m->pre_part == 0 || (m->pre_holds & what) != what) {
         return 0;
     }
     for (n = 0; n < PRE_PARTS && m->pre_part < PRE_PARTS && m->pre_k == k; n++) {
@@ -162,7 +163,7 @@ static int pre_ready(nadir_orbit_ctx_t *c, nadir_orbit_mem_t *m, int64_t k, uint
 static void load_q(nadir_orbit_ctx_t *c, int64_t k, double q[3][3])
 {
     double j1, j2;
-    if (c->m != NULL && pre_ready(c, c->m, k, 1u)) {
+    if (c->m != NULL && pre_ready(c, c->m, k, NADIR_ORBIT_PRE_Q)) {
         memcpy(q, c->m->pre_q, sizeof c->m->pre_q);
         return;
     }
@@ -174,8 +175,10 @@ static void load_q(nadir_orbit_ctx_t *c, int64_t k, double q[3][3])
 static void load_eph(nadir_orbit_ctx_t *c, int64_t k, double sun[6], double moon[6])
 {
     double j1, j2;
-    if (c->m != NULL && pre_ready(c, c->m, k, c->need_moon ? 6u : 2u)
-        && (c->need_moon || (c->m->pre_what & 4u) == 0u)) {
+    if (c->m != NULL && pre_ready(c, c->m, k,
+                                  c->need_moon ? (NADIR_ORBIT_PRE_EPHEM | NADIR_ORBIT_PRE_MOON)
+                                               : NADIR_ORBIT_PRE_EPHEM)
+        && (c->need_moon || (c->m->pre_holds & NADIR_ORBIT_PRE_MOON) == 0u)) {
         memcpy(sun, c->m->pre_sun, sizeof c->m->pre_sun);
         memcpy(moon, c->m->pre_moon, sizeof c->m->pre_moon);
         return;
@@ -210,7 +213,7 @@ void nadir_orbit_env_at(nadir_orbit_ctx_t *c, double off, nadir_orbit_force_env_
     int64_t k = nadir_orbit_floor_div(t_ns, NADIR_ORBIT_GRID_NS);
     double s = (double)(t_ns - k * NADIR_ORBIT_GRID_NS) / (double)NADIR_ORBIT_GRID_NS;
     double tt2 = c->tt2 + off / 86400.0, ut2 = c->ut2 + off / 86400.0;
-    nadir_orbit_mem_t *m = c->m;
+    nadir_orbit_memory_t *m = c->m;
     int i, j;
     if (c->need_itrs) {
         double q[3][3], w[3];

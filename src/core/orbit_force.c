@@ -46,7 +46,7 @@ nadir_status_t nadir_orbit_density_at(nadir_orbit_ctx_t *c, nadir_orbit_force_en
 }
 
 /* The gravity part of the acceleration (ICRF) at r (ri: ITRS).  The field
- * runs on c->gw: the integrator's working memory in the state (no large
+ * runs on c->gw: the integrator's working memory in the propagator (no large
  * frame on the step's path), or nadir_orbit_accel's own. */
 nadir_status_t nadir_orbit_accel_gravity(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e, const double r[3],
                                     const double ri[3], double a[3])
@@ -140,15 +140,17 @@ void nadir_orbit_accel_env(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e, con
     nadir_orbit_accel_rest(c, e, r, v, ri, a);
 }
 
-void nadir_orbit_setup(nadir_orbit_ctx_t *c, const nadir_prop_t *p, nadir_orbit_mem_t *m,
-                  nadir_time_t t0)
+void nadir_orbit_setup(nadir_orbit_ctx_t *c, const nadir_prop_t *p, nadir_orbit_work_t *w,
+                       nadir_time_t t0)
 {
     const nadir_prop_cfg_t *cfg = &p->cfg;
+    nadir_orbit_memory_t *m = (w != NULL) ? &w->memory : NULL;
     c->p = p;
     c->m = m;
-    c->gw = (m != NULL) ? &m->gwork : NULL;
+    c->gw = (w != NULL) ? &w->field : NULL;
     c->t0 = t0;
     if (m != NULL && m->force_sig != p->force_sig) {
+        nadir_orbit_save(w);
         /* another force model (or Earth orientation): nothing kept holds */
         m->valid = 0;
         m->q_valid = 0;
@@ -242,17 +244,18 @@ nadir_status_t nadir_orbit_accel(const nadir_prop_t *p, nadir_time_t t,
     return NADIR_OK;
 }
 
-nadir_status_t nadir_orbit_env(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
+nadir_status_t nadir_orbit_env(const nadir_prop_t *p, nadir_orbit_work_t *w,
                                nadir_time_t t, const double r_icrf_m[3],
                                int want_density, nadir_orbit_torque_env_t *out,
                                uint32_t *flags)
 {
     nadir_orbit_ctx_t c;
     nadir_orbit_force_env_t e;
+    const nadir_orbit_memory_t *mem = &w->memory;
     uint32_t both = mem->env_valid[0] & mem->env_valid[1];
     if (mem->valid && mem->out_t_ns == t.tt_ns && t.tt_ns >= mem->tp_ns
-        && t.tt_ns <= mem->t_ns && (both & 1u) != 0
-        && (!want_density || (both & 2u) != 0)
+        && t.tt_ns <= mem->t_ns && (both & NADIR_ORBIT_ENV_SUN) != 0
+        && (!want_density || (both & NADIR_ORBIT_ENV_DENSITY) != 0)
         && memcmp(mem->out_r_m, r_icrf_m, sizeof mem->out_r_m) == 0) {
         /* the point the integrator last gave out: linear between its two
          * nodes (see nadir/prop.h for the error) */
@@ -267,7 +270,8 @@ nadir_status_t nadir_orbit_env(const nadir_prop_t *p, nadir_orbit_mem_t *mem,
                                           : 0.0;
         return NADIR_OK;
     }
-    nadir_orbit_setup(&c, p, mem, t);
+    nadir_orbit_save(w);          /* the caches may move */
+    nadir_orbit_setup(&c, p, w, t);
     c.need_itrs = 1;
     c.need_sun = 1;
     nadir_orbit_env_at(&c, 0.0, &e);

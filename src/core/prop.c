@@ -222,6 +222,21 @@ nadir_status_t nadir_prop_init(nadir_prop_t *p, const nadir_sc_t *sc,
             p->inertia_rf_inv[i][j] = inv[i][j];
         }
     }
+    memset(&p->work, 0, sizeof p->work);
+    return NADIR_OK;
+}
+
+nadir_status_t nadir_prop_set_torques(nadir_prop_t *p, uint32_t torques)
+{
+    uint32_t env_bits = NADIR_TORQUE_AERO | NADIR_TORQUE_SRP;
+    if (p == NULL || (torques & ~NADIR_TORQUE_ALL) != 0) {
+        return NADIR_EINVAL;
+    }
+    if (((torques ^ p->cfg.torques) & env_bits) != 0) {
+        /* what the next node's environment holds depends on these */
+        nadir_orbit_forget_next(&p->work);
+    }
+    p->cfg.torques = torques;
     return NADIR_OK;
 }
 
@@ -689,14 +704,14 @@ static void env_setup(const nadir_prop_t *p, const nadir_env_t *env, step_env_t 
  * the Sun's direction from the object, the flux at its distance and the
  * illuminated fraction (conical Earth shadow). */
 NADIR_NOINLINE static nadir_status_t env_from_models(const nadir_prop_t *p,
-                                                     nadir_orbit_mem_t *mem, nadir_time_t t,
+                                                     nadir_orbit_work_t *w, nadir_time_t t,
                                                      const double r[3], const double v[3],
                                                      step_env_t *c, uint32_t *flags)
 {
     nadir_orbit_torque_env_t e;
     double d[3], wxr[3], flux = 0.0, nu = 0.0;
     int want_rho = (p->cfg.torques & NADIR_TORQUE_AERO) != 0;
-    nadir_status_t st = nadir_orbit_env(p, mem, t, r, want_rho, &e, flags);
+    nadir_status_t st = nadir_orbit_env(p, w, t, r, want_rho, &e, flags);
     if (st != NADIR_OK) {
         return st;
     }
@@ -861,7 +876,7 @@ NADIR_NOINLINE static nadir_status_t attitude_step(const nadir_prop_t *p, nadir_
     return NADIR_OK;
 }
 
-nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
+nadir_status_t nadir_prop_step(nadir_prop_t *p, nadir_state_t *s,
                                const nadir_env_t *env, const nadir_cmd_t *cmd,
                                double dt_s)
 {
@@ -869,9 +884,10 @@ nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
      * attitude's path (its Runge-Kutta stages) are separate calls, so the
      * worst-case stack is the deeper of the two, not their sum. */
     step_env_t ev;
+    nadir_orbit_ctx_t oc;
     double dt, r1[3], v1[3], a1[3];
     nadir_time_t t1;
-    uint32_t flags = 0;
+    uint32_t flags = 0, nodes = 0;
     nadir_status_t st;
     int32_t day;
     double sec;
@@ -900,39 +916,38 @@ nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
 
     /* ---- the environment of the step ---- */
     env_setup(p, env, &ev);
-    /* From here on the orbit integrator works on the state's own memory
-     * (no copy of it on the stack).  If a model fails, the physical state is
-     * untouched and the integrator's history is marked for a restart; its
-     * caches hold values of fixed grid epochs and stay correct. */
+    /* From here on the step is a transaction on the integrator's memory
+     * (orbit_impl.h): what it changes before the end is saved first and
+     * put back if the step is refused, so that a refused step leaves the
+     * state and the propagator as they were. */
+    nadir_orbit_begin(&p->work);
     if (env == NULL && (p->cfg.torques & (NADIR_TORQUE_AERO | NADIR_TORQUE_SRP)) != 0) {
-        st = env_from_models(p, &s->orbit, s->t, s->pos[NADIR_FRAME_ICRF].r_m,
+        st = env_from_models(p, &p->work, s->t, s->pos[NADIR_FRAME_ICRF].r_m,
                              s->pos[NADIR_FRAME_ICRF].v_m_s, &ev, &flags);
-        if (st != NADIR_OK) {
-            s->orbit.valid = 0;
-            return st;
-        }
     }
     /* ---- the orbit over the step ---- */
-    st = nadir_orbit_advance(p, &s->orbit, s->t, s->pos[NADIR_FRAME_ICRF].r_m,
-                             s->pos[NADIR_FRAME_ICRF].v_m_s, dt, r1, v1, a1, &flags);
+    if (st == NADIR_OK) {
+        st = nadir_orbit_advance(p, &p->work, &oc, s->t, s->pos[NADIR_FRAME_ICRF].r_m,
+                                 s->pos[NADIR_FRAME_ICRF].v_m_s, dt, r1, v1, a1, &nodes,
+                                 &flags);
+    }
     if (st == NADIR_OK && (check_pv(p, r1, v1) != NADIR_OK
                            || !isfinite(a1[0] + a1[1] + a1[2]))) {
         st = NADIR_ERESULT;     /* the orbit left the envelope */
     }
-    if (st != NADIR_OK) {
-        s->orbit.valid = 0;
-        return st;
-    }
     /* ---- COSMOS's three steps for the attitude, and the write-back ---- */
-    st = attitude_step(p, s, &ev, cmd, dt, t1, r1, v1, a1, flags);
+    if (st == NADIR_OK) {
+        st = attitude_step(p, s, &ev, cmd, dt, t1, r1, v1, a1, flags);
+    }
     if (st != NADIR_OK) {
-        s->orbit.valid = 0;     /* its history ran ahead of the state */
+        nadir_orbit_rollback(&p->work);
         return st;
     }
+    nadir_orbit_commit(p, &p->work, &oc, t1, r1, v1, nodes);
     return ((s->flags & NADIR_FLAGS_LIMITS) != 0) ? NADIR_LIMITED : NADIR_OK;
 }
 
-nadir_status_t nadir_prop_start(const nadir_prop_t *p, nadir_state_t *s, double dt_s)
+nadir_status_t nadir_prop_start(nadir_prop_t *p, const nadir_state_t *s, double dt_s)
 {
     double dt;
     nadir_time_t t1;
@@ -945,10 +960,11 @@ nadir_status_t nadir_prop_start(const nadir_prop_t *p, nadir_state_t *s, double 
     if (st != NADIR_OK) {
         return st;
     }
-    st = nadir_orbit_start(p, &s->orbit, s->t, s->pos[NADIR_FRAME_ICRF].r_m,
+    nadir_orbit_begin(&p->work);
+    st = nadir_orbit_start(p, &p->work, s->t, s->pos[NADIR_FRAME_ICRF].r_m,
                            s->pos[NADIR_FRAME_ICRF].v_m_s, dt, &flags);
     if (st != NADIR_OK) {
-        s->orbit.valid = 0;
+        nadir_orbit_rollback(&p->work);
     }
     return st;
 }

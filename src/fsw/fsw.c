@@ -494,9 +494,10 @@ int fsw_iterate(fsw_t *f, FILE *err)
     st = nadir_prop_step(&f->prop, &f->s, f->env_ok ? &f->env : NULL, &cmd, f->dt_s);
     if (st == NADIR_EINVAL && !f->env_ok) {
         /* the environment is missing: step without the torques it drives */
-        nadir_prop_t p2 = f->prop;
-        p2.cfg.torques &= ~(NADIR_TORQUE_AERO | NADIR_TORQUE_SRP);
-        st = nadir_prop_step(&p2, &f->s, NULL, &cmd, f->dt_s);
+        uint32_t torques = f->prop.cfg.torques;
+        (void)nadir_prop_set_torques(&f->prop, torques & ~(NADIR_TORQUE_AERO | NADIR_TORQUE_SRP));
+        st = nadir_prop_step(&f->prop, &f->s, NULL, &cmd, f->dt_s);
+        (void)nadir_prop_set_torques(&f->prop, torques);
     }
     if (st < 0) {
         fprintf(err, "nadir-fsw: propagator step %ld failed (%s)\n", f->k,
