@@ -112,10 +112,12 @@ static void two_body_case(const char *name, double a, double e, double inc,
 
 static void test_two_body(void)
 {
-    two_body_case("LEO (a 6778 km, e 0.001)", 6778137.0, 0.001, 0.9, 10.0, 1e-3);
-    two_body_case("LEO at dt 60 s", 6778137.0, 0.001, 0.9, 60.0, 1e-3);
-    two_body_case("Molniya (a 26600 km, e 0.74)", 26600e3, 0.74, 1.1071, 60.0, 1e-3);
-    two_body_case("GEO (a 42164 km)", 42164e3, 0.0002, 0.001, 60.0, 1e-3);
+    /* tolerances: three times the measured 3.3e-7, 4.0e-7, 2.5e-6 and
+     * 1.1e-7 m (nadir/prop.h) */
+    two_body_case("LEO (a 6778 km, e 0.001)", 6778137.0, 0.001, 0.9, 10.0, 1.0e-6);
+    two_body_case("LEO at dt 60 s", 6778137.0, 0.001, 0.9, 60.0, 1.2e-6);
+    two_body_case("Molniya (a 26600 km, e 0.74)", 26600e3, 0.74, 1.1071, 60.0, 7.5e-6);
+    two_body_case("GEO (a 42164 km)", 42164e3, 0.0002, 0.001, 60.0, 3.3e-7);
 }
 
 static void test_third_body_tidal(void)
@@ -276,9 +278,10 @@ static void test_between_nodes(void)
     printf("two-body LEO, 2 h of calls of 0.05..1 s between nodes %.0f s apart: "
            "max |dr| %.3g m, |dv| %.3g m/s, |da|/|a| %.3g, %ld start(s)\n",
            p.work.memory.h_s, worst, worst_v, worst_a, starts);
-    CHECK(worst <= 1e-6);
-    CHECK(worst_v <= 1e-8);
-    CHECK(worst_a <= 1e-9);
+    /* three times the measured 2.3e-8 m, 2.0e-9 m/s, 8.4e-11 */
+    CHECK(worst <= 7e-8);
+    CHECK(worst_v <= 6e-9);
+    CHECK(worst_a <= 2.5e-10);
     CHECK(starts == 1);
     /* nodes: calls of 1 s (a node every 17, evaluated ahead in parts)
      * against calls of 17 s (each one node, evaluated at once) */
@@ -455,8 +458,9 @@ static void test_env_between_nodes(void)
            " 10 Hz): density %.2g relative, Sun %.2g m\n", p.work.memory.h_s, n, worst_rho,
            worst_sun);
     CHECK(n > 10000);
-    CHECK(worst_rho <= 2e-4);
-    CHECK(worst_sun <= 1.0);
+    /* about three times the measured 8.9e-5 and 0.25 m */
+    CHECK(worst_rho <= 2.7e-4);
+    CHECK(worst_sun <= 0.75);
 }
 
 static void test_restart_and_errors(void)
@@ -606,6 +610,11 @@ static double against_reference(const nadir_prop_cfg_t *cfg, const double r0[3],
     return worst;
 }
 
+/* One day against a reference (J2, EGM2008 21x21): about three times the
+ * measured 0.62 mm and 6.9e-7 m/s. */
+#define J2_TOL_M 1.9e-3
+#define J2_TOL_M_S 2.1e-6
+
 static void test_j2_reference(void)
 {
     nadir_prop_cfg_t cfg;
@@ -618,16 +627,17 @@ static void test_j2_reference(void)
     e = against_reference(&cfg, J2_REF_R0_M, J2_REF_V0_M_S, J2_REF_PV, J2_REF_N, 10.0, &ev);
     printf("J2 LEO, 1 day, dt 10 s, vs the extended-precision reference: max |dr| %.3g m,"
            " |dv| %.3g m/s\n", e, ev);
-    CHECK(e <= 0.01);
+    /* three times the measured 0.62 mm and 6.9e-7 m/s (nadir/prop.h) */
+    CHECK(e <= J2_TOL_M && ev <= J2_TOL_M_S);
     e = against_reference(&cfg, J2_REF_R0_M, J2_REF_V0_M_S, J2_REF_PV, J2_REF_N, 60.0, &ev);
     printf("J2 LEO, 1 day, dt 60 s: max |dr| %.3g m, |dv| %.3g m/s\n", e, ev);
-    CHECK(e <= 0.01);
+    CHECK(e <= J2_TOL_M && ev <= J2_TOL_M_S);
     /* calls at 10 Hz: the integrator steps every ~170 calls, the rest is
      * interpolated between its nodes */
     e = against_reference(&cfg, J2_REF_R0_M, J2_REF_V0_M_S, J2_REF_PV, J2_REF_N, 0.1, &ev);
     printf("J2 LEO, 1 day, dt 0.1 s (interpolated between nodes): max |dr| %.3g m,"
            " |dv| %.3g m/s\n", e, ev);
-    CHECK(e <= 0.01);
+    CHECK(e <= J2_TOL_M && ev <= J2_TOL_M_S);
 }
 
 static void test_field_reference(void)
@@ -643,12 +653,13 @@ static void test_field_reference(void)
                           FIELD21_REF_N, 60.0, &ev);
     printf("EGM2008 21x21 LEO, 1 day, dt 60 s, vs Orekit: max |dr| %.3g m, |dv| %.3g m/s\n",
            e, ev);
-    CHECK(e <= 1.0);
+    /* three times the measured 0.60 mm and 6.7e-7 m/s (nadir/prop.h) */
+    CHECK(e <= J2_TOL_M && ev <= J2_TOL_M_S);
     e = against_reference(&cfg, FIELD21_REF_R0_M, FIELD21_REF_V0_M_S, FIELD21_REF_PV,
                           FIELD21_REF_N, 10.0, &ev);
     printf("EGM2008 21x21 LEO, 1 day, dt 10 s, vs Orekit: max |dr| %.3g m, |dv| %.3g m/s\n",
            e, ev);
-    CHECK(e <= 1.0);
+    CHECK(e <= J2_TOL_M && ev <= J2_TOL_M_S);
 }
 
 int main(void)

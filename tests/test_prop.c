@@ -106,14 +106,17 @@ static void test_axisymmetric_closed_form(void)
     printf("axisymmetric 600 s at 0.45 rad/s, dt 1 s: attitude error %.3g rad,"
            " rate error %.3g rad/s, %u sub-steps per step\n",
            worst, worst_w, (unsigned)s.substeps);
-    CHECK(worst <= 1e-8);
-    CHECK(worst_w <= 1e-10);
+    /* three times the measured 2.7e-11 rad and 9.5e-12 rad/s: classic RK4
+     * on the same sub-steps (9.4e-9 rad, nadir/prop.h) fails this */
+    CHECK(worst <= 8e-11);
+    CHECK(worst_w <= 3e-11);
     CHECK_EQ_INT(s.substeps, 45);
 }
 
+/* tol_h, tol_e: about three times the measured drift of |H| and T */
 static void run_invariants(const char *what, const nadir_sc_t *sc,
                            const double w0[3], const double *speeds,
-                           int motor, double days, double dt)
+                           int motor, double days, double dt, double tol_h, double tol_e)
 {
     nadir_prop_cfg_t cfg;
     nadir_prop_t p;
@@ -163,11 +166,11 @@ static void run_invariants(const char *what, const nadir_sc_t *sc,
                fabs(nadir_vec3_norm(h) - nadir_vec3_norm(h0)) / nadir_vec3_norm(h0),
                de_max);
         CHECK(fabs(nadir_vec3_norm(hb) - nadir_vec3_norm(h0)) / nadir_vec3_norm(h0)
-              <= 1e-10);
+              <= tol_h);
     }
-    CHECK(dh_max <= 1e-10);
+    CHECK(dh_max <= tol_h);
     if (!motor) {
-        CHECK(de_max <= 1e-10);
+        CHECK(de_max <= tol_e);
     }
 }
 
@@ -200,15 +203,17 @@ static void test_invariants(void)
     nadir_sc_t sc = sc_asym();
     double w_asym[3] = {0.1, -0.2, 0.15};
     double speeds[4] = {100.0, -50.0, 20.0, 80.0};
-    run_invariants("asymmetric body", &sc, w_asym, NULL, 0, 1.0, 1.0);
+    /* measured: |dH|/|H| 1.7e-11, 2.2e-11, 2.3e-11, 3.5e-11; |dT|/T 1.7e-12,
+     * 2.6e-13 (no motor torque) */
+    run_invariants("asymmetric body", &sc, w_asym, NULL, 0, 1.0, 1.0, 5e-11, 5.2e-12);
     add_wheel(&sc, 1.0, 0.0, 0.0, 0.0, 0.0);
     add_wheel(&sc, 0.0, 1.0, 0.0, 0.0, 0.0);
     add_wheel(&sc, 0.0, 0.0, 1.0, 0.0, 0.0);
     add_wheel(&sc, 1.0, 1.0, 1.0, 0.0, 0.0);
     run_invariants("gyrostat (constant wheel momentum)", &sc, w_asym, speeds,
-                   0, 1.0, 1.0);
+                   0, 1.0, 1.0, 6.6e-11, 8e-13);
     run_invariants("wheels exchanging momentum (motor torques)", &sc, w_asym,
-                   speeds, 1, 1.0, 1.0);
+                   speeds, 1, 1.0, 1.0, 6.9e-11, 0.0);
     {
         size_t n;
         for (n = 0; n < sc.n_wheels; n++) {
@@ -217,7 +222,7 @@ static void test_invariants(void)
         }
     }
     run_invariants("wheels with motor torques and friction", &sc, w_asym,
-                   speeds, 1, 1.0, 1.0);
+                   speeds, 1, 1.0, 1.0, 1.06e-10, 0.0);
 }
 
 /* LVLH from r, v per docs/conventions.md §4; returns q_icrf_lvlh. */
@@ -298,7 +303,7 @@ static void test_gravity_gradient_libration(void)
         printf("gravity-gradient pitch libration: %d zero crossings, %.9g rad/s"
                " (theory %.9g), relative %.3g\n", nc, got, want, got / want - 1.0);
         CHECK(nc >= 20);
-        CHECK_REL(got, want, 1e-3);
+        CHECK_REL(got, want, 7.5e-5);     /* three times the measured 2.5e-5 */
     }
 }
 
@@ -513,7 +518,7 @@ static void test_two_body_orbit(void)
     nadir_vec3_axpy(s.pos[NADIR_FRAME_ICRF].r_m, -1.0, R_LEO, d);
     printf("circular LEO after one period: %.3g m from the start\n",
            nadir_vec3_norm(d));
-    CHECK_NEAR(nadir_vec3_norm(d), 0.0, 1e-3);
+    CHECK_NEAR(nadir_vec3_norm(d), 0.0, 3e-7);     /* three times the measured 9.5e-8 m */
     CHECK_NEAR(s.pos[NADIR_FRAME_ICRF].a_m_s2[0], -NADIR_GM_EARTH_M3_S2 / (7000e3 * 7000e3),
                1e-9);
 }
