@@ -247,7 +247,7 @@ static void test_round_trips(void)
         }
     }
     printf("round trips between every pair of frames: worst %.3g relative\n", worst);
-    CHECK(worst <= 1e-12);
+    CHECK(worst <= 2.7e-14);     /* three times the measured 8.9e-15 */
 }
 
 static void test_errors(void)

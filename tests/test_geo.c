@@ -166,10 +166,11 @@ static void test_round_trip(void)
         }
     }
     CHECK(ok);
-    /* Requirement 0.1 mm; measured ~1e-8 m (40 000 km: ulp of |r|). */
-    CHECK(emax <= 1e-4);
-    CHECK(eh <= 1e-4);
-    CHECK(elat <= 1e-14);
+    /* Requirement 0.1 mm; asserted at three times the measured 4.0e-8 m,
+     * 3.0e-8 m and 3.3e-16 rad (40 000 km: a few ulp of |r|). */
+    CHECK(emax <= 1.2e-7);
+    CHECK(eh <= 9e-8);
+    CHECK(elat <= 1e-15);
     printf("geo round trip (%d points): max |dr| %.3g m, |dh| %.3g m, "
            "|dlat| %.3g rad\n", RT_NLAT * RT_NLON * RT_NH, emax, eh, elat);
 }
@@ -441,8 +442,9 @@ static void test_lvlh_rate(void)
             }
         }
     }
-    /* Central differences: truncation O(dt^2 w^2) relative, ~1e-9 here. */
-    CHECK(err <= 1e-8 * scale);
+    /* Central differences: truncation O(dt^2 w^2) relative; three times the
+     * measured 2.3e-9 of |w|. */
+    CHECK(err <= 7e-9 * scale);
     printf("lvlh rate vs finite differences: max err %.3g rad/s "
            "(|w| %.3g rad/s)\n", err, scale);
     CHECK_NEAR(wl[0], 0.0, 0.0);

@@ -64,7 +64,7 @@ static void test_utc_to_tt(void)
     }
     printf("UTC -> TT against ERFA at %zu epochs 1972-2026: worst %.3g s\n",
            NREF(utc_tt_ref), worst);
-    CHECK(worst <= 1e-6);
+    CHECK(worst <= 3.6e-7);     /* three times the measured 1.2e-7 s (1 ulp of 8e8 s) */
 }
 
 static void test_leap_second(void)

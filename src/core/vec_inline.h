@@ -4,7 +4,9 @@
  * times; a call per 3-vector operation costs more than the arithmetic).
  * Included after nadir/vecmath.h, it maps the public names onto static
  * inline functions with the same semantics (outputs may alias inputs).
- * Private to src/core.
+ * The one implementation of these six: vecmath.c defines the public,
+ * callable forms with them (tests/test_vecmath.c tests those).  Private to
+ * src/core.
  */
 #ifndef NADIR_VEC_INLINE_H
 #define NADIR_VEC_INLINE_H

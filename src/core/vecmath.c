@@ -5,66 +5,44 @@
 
 #include <math.h>
 
-double nadir_vec3_dot(const double a[3], const double b[3])
+#include "vec_inline.h"
+
+/* The six helpers of the hot paths have one implementation, the inline one
+ * of vec_inline.h; these are their callable forms (the parentheses keep
+ * the names from the macros). */
+double (nadir_vec3_dot)(const double a[3], const double b[3])
 {
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    return vi_dot(a, b);
 }
 
 double nadir_vec3_norm(const double a[3])
 {
-    return sqrt(nadir_vec3_dot(a, a));
+    return sqrt(vi_dot(a, a));
 }
 
-void nadir_vec3_cross(const double a[3], const double b[3], double out[3])
+void (nadir_vec3_cross)(const double a[3], const double b[3], double out[3])
 {
-    double t[3];
-    t[0] = a[1] * b[2] - a[2] * b[1];
-    t[1] = a[2] * b[0] - a[0] * b[2];
-    t[2] = a[0] * b[1] - a[1] * b[0];
-    out[0] = t[0];
-    out[1] = t[1];
-    out[2] = t[2];
+    vi_cross(a, b, out);
 }
 
-void nadir_vec3_axpy(const double a[3], double s, const double b[3],
-                     double out[3])
+void (nadir_vec3_axpy)(const double a[3], double s, const double b[3], double out[3])
 {
-    out[0] = a[0] + s * b[0];
-    out[1] = a[1] + s * b[1];
-    out[2] = a[2] + s * b[2];
+    vi_axpy(a, s, b, out);
 }
 
-void nadir_vec3_scale(const double a[3], double s, double out[3])
+void (nadir_vec3_scale)(const double a[3], double s, double out[3])
 {
-    out[0] = s * a[0];
-    out[1] = s * a[1];
-    out[2] = s * a[2];
+    vi_scale(a, s, out);
 }
 
-void nadir_mat3_mul_vec(double m[3][3], const double v[3],
-                        double out[3])
+void (nadir_mat3_mul_vec)(double m[3][3], const double v[3], double out[3])
 {
-    double t[3];
-    int i;
-    for (i = 0; i < 3; i++) {
-        t[i] = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
-    }
-    out[0] = t[0];
-    out[1] = t[1];
-    out[2] = t[2];
+    vi_mat_vec(m, v, out);
 }
 
-void nadir_mat3_tmul_vec(double m[3][3], const double v[3],
-                         double out[3])
+void (nadir_mat3_tmul_vec)(double m[3][3], const double v[3], double out[3])
 {
-    double t[3];
-    int i;
-    for (i = 0; i < 3; i++) {
-        t[i] = m[0][i] * v[0] + m[1][i] * v[1] + m[2][i] * v[2];
-    }
-    out[0] = t[0];
-    out[1] = t[1];
-    out[2] = t[2];
+    vi_mat_tvec(m, v, out);
 }
 
 void nadir_mat3_mul(double a[3][3], double b[3][3],
