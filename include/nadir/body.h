@@ -52,7 +52,8 @@ typedef struct {
     nadir_surface_t surfaces[NADIR_MAX_SURFACES];
 } nadir_sc_t;
 
-/** Relative tolerance of the unit-vector and symmetry checks. */
+/** Relative tolerance of the unit-vector, unit-quaternion and symmetry
+ *  checks (the norm of a unit vector or quaternion within it of 1). */
 #define NADIR_UNIT_TOL 1e-6
 
 /**

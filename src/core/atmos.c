@@ -10,8 +10,6 @@
 #include <math.h>
 #include <stddef.h>
 
-#define PI 3.14159265358979323846
-
 /* Number of table heights and of flux tables. */
 #define HP_NH 59
 #define HP_NF 10
@@ -396,7 +394,7 @@ nadir_status_t nadir_atmos_hp_density(double h_m, double psi_rad, double n,
         !isfinite(n) || !isfinite(f_table_sfu)) {
         return NADIR_EINVAL;
     }
-    if (h_m < NADIR_ATMOS_HP_H_MIN_M || psi_rad < 0.0 || psi_rad > PI ||
+    if (h_m < NADIR_ATMOS_HP_H_MIN_M || psi_rad < 0.0 || psi_rad > NADIR_PI ||
         !n_ok(n)) {
         return NADIR_ERANGE;
     }

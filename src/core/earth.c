@@ -13,10 +13,11 @@
 #include <stdint.h>
 
 #include "nadir/vecmath.h"
+#include "body_impl.h"
+#include "consts_impl.h"
 #include "earth_nut.h"
 #include "series_impl.h"
 
-#define TWO_PI 6.28318530717958647693
 /** Arcseconds to radians. */
 #define AS2R 4.848136811095359935899141e-6
 /** Units of the nutation table (0.1 uas) to radians. */
@@ -25,10 +26,6 @@
 #define S_UNIT_RAD (AS2R * 1e-8)
 /** Arcseconds in a full turn. */
 #define TURN_AS 1296000.0
-/** J2000.0, TT Julian Date. */
-#define J2000_JD 2451545.0
-/** Days in a Julian century. */
-#define DAYS_PER_CENTURY 36525.0
 /** Seconds in a day. */
 #define SECONDS_PER_DAY 86400.0
 
@@ -92,14 +89,14 @@ static void fundamental_args(double t, double fa[N_FUND])
     fa[2] = fmod(f, TURN_AS) * AS2R;
     fa[3] = fmod(d, TURN_AS) * AS2R;
     fa[4] = fmod(om, TURN_AS) * AS2R;
-    fa[5] = fmod(4.402608842 + 2608.7903141574 * t, TWO_PI);
-    fa[6] = fmod(3.176146697 + 1021.3285546211 * t, TWO_PI);
-    fa[7] = fmod(1.753470314 + 628.3075849991 * t, TWO_PI);
-    fa[8] = fmod(6.203480913 + 334.0612426700 * t, TWO_PI);
-    fa[9] = fmod(0.599546497 + 52.9690962641 * t, TWO_PI);
-    fa[10] = fmod(0.874016757 + 21.3299104960 * t, TWO_PI);
-    fa[11] = fmod(5.481293872 + 7.4781598567 * t, TWO_PI);
-    fa[12] = fmod(5.311886287 + 3.8133035638 * t, TWO_PI);
+    fa[5] = fmod(4.402608842 + 2608.7903141574 * t, NADIR_TWO_PI);
+    fa[6] = fmod(3.176146697 + 1021.3285546211 * t, NADIR_TWO_PI);
+    fa[7] = fmod(1.753470314 + 628.3075849991 * t, NADIR_TWO_PI);
+    fa[8] = fmod(6.203480913 + 334.0612426700 * t, NADIR_TWO_PI);
+    fa[9] = fmod(0.599546497 + 52.9690962641 * t, NADIR_TWO_PI);
+    fa[10] = fmod(0.874016757 + 21.3299104960 * t, NADIR_TWO_PI);
+    fa[11] = fmod(5.481293872 + 7.4781598567 * t, NADIR_TWO_PI);
+    fa[12] = fmod(5.311886287 + 3.8133035638 * t, NADIR_TWO_PI);
     fa[13] = (0.02438175 + 0.00000538691 * t) * t;
 }
 
@@ -298,23 +295,7 @@ static void model_xys(double t, double *x, double *y, double *s)
 /* Julian centuries of TT from J2000, keeping the resolution of both parts. */
 static double centuries(double tt1, double tt2)
 {
-    return ((tt1 - J2000_JD) + tt2) / DAYS_PER_CENTURY;
-}
-
-static int all_finite(const double *v, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; i++) { /* bound: 3 (every caller passes a 3-vector) */
-        if (!isfinite(v[i])) {
-            return 0;
-        }
-    }
-    return 1;
-}
-
-static int mat_finite(double m[3][3])
-{
-    return all_finite(m[0], 3) && all_finite(m[1], 3) && all_finite(m[2], 3);
+    return ((tt1 - NADIR_JD_J2000) + tt2) / NADIR_DAYS_PER_CENTURY;
 }
 
 /* Checks shared by the TT-dependent entry points. */
@@ -374,12 +355,12 @@ static nadir_status_t worst(nadir_status_t a, nadir_status_t b)
 
 double nadir_earth_era(double ut1_1, double ut1_2)
 {
-    double tu = (ut1_1 - J2000_JD) + ut1_2;
+    double tu = (ut1_1 - NADIR_JD_J2000) + ut1_2;
     double frac = fmod(ut1_1, 1.0) + fmod(ut1_2, 1.0);
-    double era = TWO_PI * fmod(frac + ERA_AT_J2000_TURNS + ERA_FRAC_RATE * tu,
+    double era = NADIR_TWO_PI * fmod(frac + ERA_AT_J2000_TURNS + ERA_FRAC_RATE * tu,
                                1.0);
     if (era < 0.0) {
-        era += TWO_PI;
+        era += NADIR_TWO_PI;
     }
     return era;
 }
@@ -562,7 +543,7 @@ nadir_status_t nadir_earth_icrf_to_itrs_q(double icrf_to_cirs[3][3],
     nadir_status_t st;
 
     if (icrf_to_cirs == NULL || icrf_to_itrs == NULL ||
-        !mat_finite(icrf_to_cirs)) {
+        !nadir_body_finite(&icrf_to_cirs[0][0], 9)) {
         return NADIR_EINVAL;
     }
     st = check_rotation_inputs(tt1, tt2, ut1_1, ut1_2, xp_rad, yp_rad);
@@ -630,8 +611,8 @@ static int pv_inputs_ok(double m[3][3], const double w[3],
         vo == NULL) {
         return 0;
     }
-    return mat_finite(m) && all_finite(w, 3) && all_finite(r, 3) &&
-           all_finite(v, 3);
+    return nadir_body_finite(&m[0][0], 9) && nadir_body_finite(w, 3) && nadir_body_finite(r, 3) &&
+           nadir_body_finite(v, 3);
 }
 
 nadir_status_t nadir_earth_pv_icrf_to_itrs(double icrf_to_itrs[3][3],

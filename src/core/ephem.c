@@ -13,17 +13,14 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "body_impl.h"
+#include "consts_impl.h"
 #include "ephem_tables.h"
 #include "series_impl.h"
 
-#define PI 3.14159265358979323846
-#define TWO_PI 6.28318530717958647693
-#define DEG_TO_RAD (PI / 180.0)
-/** J2000.0 as a Julian Date (TT ~ TDB). */
-#define JD_J2000 2451545.0
+#define DEG_TO_RAD (NADIR_PI / 180.0)
 #define DAY_S 86400.0
-#define DAYS_PER_CENTURY 36525.0
-#define CENTURY_S (DAYS_PER_CENTURY * DAY_S)
+#define CENTURY_S (NADIR_DAYS_PER_CENTURY * DAY_S)
 #define MILLENNIUM_S (10.0 * CENTURY_S)
 /** Highest power of time in the tables (VSOP87 goes to t^5). */
 #define MAX_POW 5
@@ -89,14 +86,10 @@ static nadir_status_t check_time(double tt1, double tt2, double *d)
         return NADIR_ERANGE;
     }
     /* the larger part first, so that small steps in tt2 keep their bits */
-    *d = (tt1 - JD_J2000) + tt2;
+    *d = (tt1 - NADIR_JD_J2000) + tt2;
     return NADIR_OK;
 }
 
-static int vec_finite(const double v[3])
-{
-    return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
-}
 
 /* out = M v for the static const matrices above (nadir_mat3_mul_vec takes a
  * non-const matrix, and C99 does not convert const double (*)[3] to it). */
@@ -153,7 +146,7 @@ static void moon_args(const double tp[MAX_POW + 1], double arg[ELP_NARG],
     for (j = 0; j < ELP_NARG; j++) {
         poly_eval(ELP_ARG_POLY[j], tp, &arg[j], &darg[j]);
         /* reduce so that the sums below keep full precision */
-        arg[j] = fmod(arg[j], TWO_PI);
+        arg[j] = fmod(arg[j], NADIR_TWO_PI);
     }
 }
 
@@ -164,7 +157,7 @@ static void moon_args(const double tp[MAX_POW + 1], double arg[ELP_NARG],
  */
 void nadir_ephem_moon_part(double d_days, int k0, int k1, double acc[NADIR_MOON_ACC])
 {
-    double t_cy = d_days / DAYS_PER_CENTURY;
+    double t_cy = d_days / NADIR_DAYS_PER_CENTURY;
     double tp[MAX_POW + 1];
     double arg[ELP_NARG];
     double darg[ELP_NARG];
@@ -209,7 +202,7 @@ void nadir_ephem_moon_part(double d_days, int k0, int k1, double acc[NADIR_MOON_
 void nadir_ephem_moon_finish(double d_days, const double acc[NADIR_MOON_ACC],
                              double r_m[3], double v_m_s[3])
 {
-    double t_cy = d_days / DAYS_PER_CENTURY;
+    double t_cy = d_days / NADIR_DAYS_PER_CENTURY;
     double tp[MAX_POW + 1];
     double s[6];
     double w1, dw1;
@@ -219,7 +212,7 @@ void nadir_ephem_moon_finish(double d_days, const double acc[NADIR_MOON_ACC],
 
     powers(t_cy, tp);
     poly_eval(ELP_W1_POLY, tp, &w1, &dw1);
-    w1 = fmod(w1, TWO_PI);
+    w1 = fmod(w1, NADIR_TWO_PI);
     for (k = 0; k < 6; k++) {
         s[k] = acc[k];
     }
@@ -278,7 +271,7 @@ static void moon_icrf(double d_days, double r_m[3], double v_m_s[3])
  */
 void nadir_ephem_emb_part(double d_days, int k0, int k1, double acc[NADIR_EMB_ACC])
 {
-    double t_ml = d_days / (10.0 * DAYS_PER_CENTURY);
+    double t_ml = d_days / (10.0 * NADIR_DAYS_PER_CENTURY);
     double tp[MAX_POW + 1];
     int k, c;
 
@@ -422,15 +415,15 @@ nadir_status_t nadir_ephem_moon_orientation(double tt1, double tt2,
     if (st != NADIR_OK) {
         return st;
     }
-    t_cy = d / DAYS_PER_CENTURY;
+    t_cy = d / NADIR_DAYS_PER_CENTURY;
 
     /* Archinal et al. (2011), Table 2: angles in deg, rates in deg/day */
     ra = MOON_ALPHA0_DEG + MOON_ALPHA1_DEG_CY * t_cy;
     dec = MOON_DELTA0_DEG + MOON_DELTA1_DEG_CY * t_cy;
     w = fmod(MOON_W0_DEG + MOON_W1_DEG_DAY * d, 360.0) +
         MOON_W2_DEG_DAY2 * d * d;
-    dra = MOON_ALPHA1_DEG_CY / DAYS_PER_CENTURY;
-    ddec = MOON_DELTA1_DEG_CY / DAYS_PER_CENTURY;
+    dra = MOON_ALPHA1_DEG_CY / NADIR_DAYS_PER_CENTURY;
+    ddec = MOON_DELTA1_DEG_CY / NADIR_DAYS_PER_CENTURY;
     dw = MOON_W1_DEG_DAY + 2.0 * MOON_W2_DEG_DAY2 * d;
     for (i = 0; i < MOON_NE; i++) {
         double e = fmod(MOON_E[i][0] + MOON_E[i][1] * d, 360.0) * DEG_TO_RAD;
@@ -446,8 +439,8 @@ nadir_status_t nadir_ephem_moon_orientation(double tt1, double tt2,
     }
 
     /* M = R3(W) R1(90 - dec) R3(90 + ra), frame rotations (Archinal 2011) */
-    phi = PI / 2.0 + ra * DEG_TO_RAD;
-    theta = PI / 2.0 - dec * DEG_TO_RAD;
+    phi = NADIR_PI / 2.0 + ra * DEG_TO_RAD;
+    theta = NADIR_PI / 2.0 - dec * DEG_TO_RAD;
     cp = cos(phi);
     sp = sin(phi);
     ct = cos(theta);
@@ -499,7 +492,7 @@ static double hidden_fraction(double a, double b, double c)
     ca = fmin(fmax(x / a, -1.0), 1.0);
     cb = fmin(fmax((c - x) / b, -1.0), 1.0);
     area = a * a * acos(ca) + b * b * acos(cb) - c * y;
-    return fmin(fmax(area / (PI * a * a), 0.0), 1.0);
+    return fmin(fmax(area / (NADIR_PI * a * a), 0.0), 1.0);
 }
 
 /* Angle between two non-zero vectors, accurate at every size. */
@@ -520,8 +513,8 @@ nadir_status_t nadir_ephem_shadow(const double r_icrf_m[3],
     if (r_icrf_m == NULL || r_sun_icrf_m == NULL || illum == NULL) {
         return NADIR_EINVAL;
     }
-    if (!vec_finite(r_icrf_m) || !vec_finite(r_sun_icrf_m) ||
-        (r_moon_icrf_m != NULL && !vec_finite(r_moon_icrf_m))) {
+    if (!nadir_body_finite(r_icrf_m, 3) || !nadir_body_finite(r_sun_icrf_m, 3) ||
+        (r_moon_icrf_m != NULL && !nadir_body_finite(r_moon_icrf_m, 3))) {
         return NADIR_EINVAL;
     }
     nadir_vec3_axpy(r_sun_icrf_m, -1.0, r_icrf_m, to_sun);
@@ -559,7 +552,7 @@ nadir_status_t nadir_ephem_solar_flux(const double r_icrf_m[3],
     if (r_icrf_m == NULL || r_sun_icrf_m == NULL || flux_W_m2 == NULL) {
         return NADIR_EINVAL;
     }
-    if (!vec_finite(r_icrf_m) || !vec_finite(r_sun_icrf_m)) {
+    if (!nadir_body_finite(r_icrf_m, 3) || !nadir_body_finite(r_sun_icrf_m, 3)) {
         return NADIR_EINVAL;
     }
     nadir_vec3_axpy(r_sun_icrf_m, -1.0, r_icrf_m, to_sun);

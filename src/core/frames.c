@@ -218,7 +218,7 @@ nadir_status_t nadir_frames_sync(const nadir_frames_cfg_t *fc,
         return NADIR_EINVAL;
     }
     if (!finite_parts(&s->pos[from], &s->att[from])
-        || fabs(nadir_quat_norm(s->att[from].q_frame_body) - 1.0) > 1e-6) {
+        || fabs(nadir_quat_norm(s->att[from].q_frame_body) - 1.0) > NADIR_UNIT_TOL) {
         return NADIR_EINVAL;
     }
     if (from == NADIR_FRAME_TOPO && !fc->have_site) {

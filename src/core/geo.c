@@ -8,15 +8,11 @@
 #include <math.h>
 #include <stddef.h>
 
-/* pi to double precision (M_PI is not C99). */
-#define PI 3.14159265358979323846
+#include "body_impl.h"
+
 /* First eccentricity squared, e^2 = f (2 - f) (NIMA TR8350.2, eq. 7-2). */
 #define E2 (NADIR_WGS84_F * (2.0 - NADIR_WGS84_F))
 
-static int finite3(const double v[3])
-{
-    return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
-}
 
 nadir_status_t nadir_geo_geodetic_to_itrs(double lat_rad, double lon_rad,
                                           double h_m, double r_itrs_m[3])
@@ -27,7 +23,7 @@ nadir_status_t nadir_geo_geodetic_to_itrs(double lat_rad, double lon_rad,
         !isfinite(h_m)) {
         return NADIR_EINVAL;
     }
-    if (fabs(lat_rad) > 0.5 * PI || h_m < NADIR_GEO_H_MIN_M ||
+    if (fabs(lat_rad) > 0.5 * NADIR_PI || h_m < NADIR_GEO_H_MIN_M ||
         h_m > NADIR_GEO_R_MAX_M) {
         return NADIR_ERANGE;
     }
@@ -50,7 +46,7 @@ nadir_status_t nadir_geo_itrs_to_geodetic(const double r_itrs_m[3],
     double x, y, z, rho, rn, p, q, r, s, t, u, v, w, k, d, lat, lon, sl;
 
     if (r_itrs_m == NULL || lat_rad == NULL || lon_rad == NULL ||
-        h_m == NULL || !finite3(r_itrs_m)) {
+        h_m == NULL || !nadir_body_finite(r_itrs_m, 3)) {
         return NADIR_EINVAL;
     }
     x = r_itrs_m[0];
@@ -87,8 +83,8 @@ nadir_status_t nadir_geo_itrs_to_geodetic(const double r_itrs_m[3],
     *h_m = rho * cos(lat) + z * sl - a * sqrt(1.0 - E2 * sl * sl);
 
     lon = atan2(y, x);
-    if (lon <= -PI) {
-        lon = PI; /* (-pi, pi]: y = -0 on the negative x axis */
+    if (lon <= -NADIR_PI) {
+        lon = NADIR_PI; /* (-pi, pi]: y = -0 on the negative x axis */
     }
     *lat_rad = lat;
     *lon_rad = lon;
@@ -103,7 +99,7 @@ static nadir_status_t lvlh_axes(const double r[3], const double v[3],
     double h[3], rr, vv, hh;
     int i;
 
-    if (r == NULL || v == NULL || !finite3(r) || !finite3(v)) {
+    if (r == NULL || v == NULL || !nadir_body_finite(r, 3) || !nadir_body_finite(v, 3)) {
         return NADIR_EINVAL;
     }
     rr = nadir_vec3_norm(r);
@@ -159,7 +155,7 @@ nadir_status_t nadir_geo_lvlh_rate(const double r_icrf_m[3],
     int i;
 
     if (a_icrf_m_s2 == NULL || w_icrf_rad_s == NULL || w_lvlh_rad_s == NULL ||
-        !finite3(a_icrf_m_s2)) {
+        !nadir_body_finite(a_icrf_m_s2, 3)) {
         return NADIR_EINVAL;
     }
     st = lvlh_axes(r_icrf_m, v_icrf_m_s, ax, &rn, &hn);
@@ -192,7 +188,7 @@ nadir_status_t nadir_geo_itrs_to_topo(double lat_rad, double lon_rad,
     if (itrs_to_topo == NULL || !isfinite(lat_rad) || !isfinite(lon_rad)) {
         return NADIR_EINVAL;
     }
-    if (fabs(lat_rad) > 0.5 * PI) {
+    if (fabs(lat_rad) > 0.5 * NADIR_PI) {
         return NADIR_ERANGE;
     }
     sl = sin(lat_rad);

@@ -10,6 +10,7 @@
 #include "nadir/gravity.h"
 #include "nadir/vecmath.h"
 
+#include "body_impl.h"
 #include "gravity_egm.h"
 #include "gravity_impl.h"
 #include "gravity_factors.h"
@@ -22,10 +23,6 @@
  * acceleration of degree n needs degree n + 1). */
 #define COL_LEN (NADIR_MAX_GRAVITY_DEGREE + 2)
 
-static int finite3(const double v[3])
-{
-    return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
-}
 
 nadir_status_t nadir_gravity_accel_point_mass(double gm_m3_s2,
                                               const double r_m[3],
@@ -37,7 +34,7 @@ nadir_status_t nadir_gravity_accel_point_mass(double gm_m3_s2,
     if (r_m == NULL || a_m_s2 == NULL) {
         return NADIR_EINVAL;
     }
-    if (!isfinite(gm_m3_s2) || !(gm_m3_s2 > 0.0) || !finite3(r_m)) {
+    if (!isfinite(gm_m3_s2) || !(gm_m3_s2 > 0.0) || !nadir_body_finite(r_m, 3)) {
         return NADIR_EINVAL;
     }
     rn = nadir_vec3_norm(r_m);
@@ -90,7 +87,7 @@ nadir_status_t nadir_gravity_accel_zonal(double gm_m3_s2, double radius_m,
         return NADIR_EINVAL;
     }
     if (!isfinite(gm_m3_s2) || !(gm_m3_s2 > 0.0) || !isfinite(radius_m) ||
-        !(radius_m > 0.0) || !finite3(r_itrs_m)) {
+        !(radius_m > 0.0) || !nadir_body_finite(r_itrs_m, 3)) {
         return NADIR_EINVAL;
     }
     /* bound: degree <= NADIR_GRAVITY_ZONAL_MAX (checked above) */
@@ -322,7 +319,7 @@ nadir_status_t nadir_gravity_work_begin(nadir_gravity_work_t *g,
     radius = model->radius_m;
     if (!isfinite(gm) || !(gm > 0.0) || !isfinite(radius) ||
         !(radius > 0.0) || model->degree < 0 ||
-        model->degree > NADIR_MAX_GRAVITY_DEGREE || !finite3(r_itrs_m)) {
+        model->degree > NADIR_MAX_GRAVITY_DEGREE || !nadir_body_finite(r_itrs_m, 3)) {
         return NADIR_EINVAL;
     }
     if (degree < 0 || degree > model->degree || order < 0 ||

@@ -16,7 +16,6 @@
 
 /* y = (q[4], H_I[3], h[NADIR_MAX_WHEELS]) */
 #define NY (7 + NADIR_MAX_WHEELS)
-#define QN_TOL 1e-6
 /* ceil() guard: a step that turns exactly k * 0.01 rad uses k sub-steps,
  * not k + 1 because of rounding in |w| dt. */
 #define SUBSTEP_ROUND_GUARD (1.0 - 1e-12)
@@ -265,7 +264,7 @@ nadir_status_t nadir_state_init(nadir_state_t *s, const nadir_prop_t *p,
         return NADIR_EINVAL;
     }
     qn = nadir_quat_norm(q_icrf_body);
-    if (fabs(qn - 1.0) > QN_TOL) {
+    if (fabs(qn - 1.0) > NADIR_UNIT_TOL) {
         return NADIR_EINVAL;
     }
     /* the envelope: epoch, position, speed, rate, and each wheel within
@@ -598,7 +597,7 @@ static nadir_status_t check_call(const nadir_prop_t *p, const nadir_state_t *s, 
     if (st != NADIR_OK) {
         return st;
     }
-    if (!(fabs(nadir_quat_norm(as->q_frame_body) - 1.0) <= QN_TOL)) {
+    if (!(fabs(nadir_quat_norm(as->q_frame_body) - 1.0) <= NADIR_UNIT_TOL)) {
         return NADIR_EINVAL;
     }
     if (!norm_within(as->w_rad_s, NADIR_MAX_RATE_RAD_S)) {

@@ -6,12 +6,13 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "consts_impl.h"
+
 #define NS_PER_S INT64_C(1000000000)
 #define NS_PER_DAY (INT64_C(86400) * NS_PER_S)
 /* TAI nanoseconds since MJD 51544.0 TAI = tt_ns + 12 h - 32.184 s. */
 #define TT_TO_TAI0_NS (INT64_C(43200) * NS_PER_S - INT64_C(32184000000))
 #define MJD_J2000_DAY 51544
-#define JD_J2000 2451545.0
 #define MAX_ADD_S 1e9
 
 /* TAI-UTC since 1972 (IERS Bulletin C): UTC MJD on which the value starts,
@@ -272,7 +273,7 @@ void nadir_time_tt_jd(nadir_time_t t, double *jd1, double *jd2)
         rem += NS_PER_DAY;
         days--;
     }
-    *jd1 = JD_J2000 + (double)days;
+    *jd1 = NADIR_JD_J2000 + (double)days;
     *jd2 = (double)rem / (double)NS_PER_DAY;
 }
 
@@ -297,7 +298,7 @@ nadir_status_t nadir_time_ut1_jd(nadir_time_t t, double dut1_s, double *jd1,
     base = t.tt_ns + TT_TO_TAI0_NS - NS_PER_DAY / 2
            - (int64_t)leap_table[leap_index(d)].dat_s * NS_PER_S;
     days = floor_div(base, NS_PER_DAY);
-    *jd1 = JD_J2000 + (double)days;
+    *jd1 = NADIR_JD_J2000 + (double)days;
     *jd2 = (double)(base - days * NS_PER_DAY) / (double)NS_PER_DAY
            + dut1_s / 86400.0;
     flag_expiry(d, flags);
