@@ -18,7 +18,7 @@ static nadir_frames_cfg_t fcfg(void)
     fc.eop.dut1_s = -0.1234;
     fc.eop.xp_rad = 7.0e-7;
     fc.eop.yp_rad = 1.9e-6;
-    fc.have_site = 1;
+    fc.have_site = true;
     fc.site_lat_rad = 0.9;       /* 51.6 deg N */
     fc.site_lon_rad = -0.1;
     fc.site_h_m = 120.0;
@@ -265,7 +265,7 @@ static void test_errors(void)
     CHECK_EQ_INT(nadir_frames_sync(&fc, &b, NADIR_FRAME_ICRF), NADIR_EINVAL);
     b = s; memset(b.pos[NADIR_FRAME_ICRF].r_m, 0, sizeof b.pos[0].r_m);
     CHECK_EQ_INT(nadir_frames_sync(&fc, &b, NADIR_FRAME_ICRF), NADIR_EINVAL);
-    nf.have_site = 0;
+    nf.have_site = false;
     b = s; b.att[NADIR_FRAME_TOPO].q_frame_body[3] = 1.0;
     CHECK_EQ_INT(nadir_frames_sync(&nf, &b, NADIR_FRAME_TOPO), NADIR_EINVAL);
     nf = fcfg(); nf.site_lat_rad = 2.0;

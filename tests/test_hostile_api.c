@@ -610,7 +610,7 @@ static void test_init_structs(void)
                     nadir_state_t s;
                     t.ok++;
                     /* a spacecraft accepted must propagate inside the envelope */
-                    if (!all_finite(p.inertia_rf_inv[0], 9) || !all_finite(p.wheel_inv_j, 4)) {
+                    if (!all_finite(p.inertia_reduced_inv_per_kg_m2[0], 9) || !all_finite(p.wheel_inv_inertia_per_kg_m2, 4)) {
                         t.bad++;
                         printf("FAIL prop_init accepted field %zu = %g: non-finite p\n", i, v);
                     } else if (nadir_state_init(&s, &p, epoch(), R0, V0, Q0, W0, WS0)
@@ -867,7 +867,7 @@ static void test_frames_fields(void)
     tally_t t = {"3f. nadir_frames_sync: every ICRF field", 0, 0, 0, 0};
     size_t i, j, nf = (sizeof(nadir_pos_t) + sizeof(nadir_att_t)) / sizeof(double);
     memset(&fc, 0, sizeof fc);
-    fc.have_site = 1;
+    fc.have_site = true;
     fc.site_lat_rad = 0.6;
     fc.site_lon_rad = -1.9;
     fc.site_h_m = 100.0;

@@ -165,7 +165,7 @@ static void test_drag_srp(void)
     cfg.gravity = NADIR_GRAVITY_NONE;
     cfg.area_m2 = 2.0;
     cfg.cr = 1.5;
-    cfg.srp = 1;
+    cfg.srp = true;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
     /* Sunward of the Earth: full flux, pushed away from the Sun. */
     nadir_vec3_scale(sun, 7000e3 / nadir_vec3_norm(sun), r);
@@ -185,8 +185,8 @@ static void test_drag_srp(void)
     CHECK_NEAR(nadir_vec3_norm(a), 0.0, 0.0);
     /* Drag: against the velocity relative to the atmosphere, with the
      * Harris-Priester density, at 400 km. */
-    cfg.srp = 0;
-    cfg.drag = 1;
+    cfg.srp = false;
+    cfg.drag = true;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
     r[0] = 6778137.0;
     r[1] = r[2] = 0.0;
@@ -292,8 +292,8 @@ static void test_between_nodes(void)
     cfg.gravity = NADIR_GRAVITY_FIELD;
     cfg.degree = 21;
     cfg.third_body = NADIR_THIRD_SUN | NADIR_THIRD_MOON;
-    cfg.drag = 1;
-    cfg.srp = 1;
+    cfg.drag = true;
+    cfg.srp = true;
     cfg.area_m2 = 1.0;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
     nodes_match(&p, r, v, &same, &nodes);
@@ -424,7 +424,7 @@ static void test_env_between_nodes(void)
     const double gm = NADIR_GM_EARTH_M3_S2;
     nadir_prop_cfg_default(&cfg);
     cfg.gravity = NADIR_GRAVITY_J2;
-    cfg.drag = 1;
+    cfg.drag = true;
     cfg.area_m2 = 0.1;
     cfg.torques = NADIR_TORQUE_AERO | NADIR_TORQUE_SRP;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
@@ -510,7 +510,7 @@ static void test_restart_and_errors(void)
         CHECK(memcmp(&s, &s0, sizeof s) == 0);
     }
     /* an orbit below the density tables fails and changes nothing */
-    cfg.drag = 1;
+    cfg.drag = true;
     cfg.area_m2 = 1.0;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
     r[0] = 6378137.0 + 80e3;
@@ -535,10 +535,6 @@ static void test_restart_and_errors(void)
     b = cfg; b.re_m = 0.0;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &b), NADIR_EINVAL);
     b = cfg; b.zonal_j[1] = NAN;
-    CHECK_EQ_INT(nadir_prop_init(&p, &sc, &b), NADIR_EINVAL);
-    b = cfg; b.drag = 2;
-    CHECK_EQ_INT(nadir_prop_init(&p, &sc, &b), NADIR_EINVAL);
-    b = cfg; b.srp = -1;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &b), NADIR_EINVAL);
     b = cfg; b.third_body = 4;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &b), NADIR_EINVAL);

@@ -43,7 +43,7 @@ extern "C" {
 /** What synchronisation needs besides the state. */
 typedef struct {
     nadir_eop_t eop;     /**< Earth orientation (zeros when unknown) */
-    int have_site;       /**< 1: the TOPO frame is defined by the site */
+    bool have_site;      /**< the TOPO frame is defined by the site */
     double site_lat_rad; /**< geodetic latitude, [-pi/2, pi/2] */
     double site_lon_rad; /**< east longitude */
     double site_h_m;     /**< height above the WGS84 ellipsoid */

@@ -28,6 +28,7 @@
 #ifndef NADIR_GRAVITY_H
 #define NADIR_GRAVITY_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -319,8 +320,8 @@ typedef struct {
     int want_degree;              /**< degree and order requested */
     int max_degree;               /**< max_degree of the header, -1 until */
     unsigned long line;           /**< lines fed so far */
-    int in_data;                  /**< 1 after end_of_head */
-    int done;                     /**< 1 after nadir_gfc_finish */
+    bool in_data;                 /**< after end_of_head */
+    bool done;                    /**< after nadir_gfc_finish */
     unsigned seen_keys;           /**< header keys met (bit mask) */
     nadir_gfc_error_t error;      /**< first error, NADIR_GFC_OK if none */
     nadir_status_t status;        /**< status of that error */

@@ -101,6 +101,7 @@
 #ifndef NADIR_PROP_H
 #define NADIR_PROP_H
 
+#include <stdbool.h>
 #include <stdint.h>
 
 #include "nadir/atmos.h"
@@ -176,8 +177,8 @@ typedef struct {
     double re_m;              /**< reference radius of zonal_j, m, > 0 */
     double zonal_j[NADIR_GRAVITY_ZONAL_MAX - 1];  /**< J2..J6 */
     nadir_gravity_model_t field;   /**< coefficients for FIELD */
-    int drag;                 /**< atmospheric drag on the orbit (0/1) */
-    int srp;                  /**< solar radiation pressure on the orbit */
+    bool drag;                /**< atmospheric drag on the orbit */
+    bool srp;                 /**< solar radiation pressure on the orbit */
     uint32_t third_body;      /**< NADIR_THIRD_* mask */
     double area_m2;           /**< cannonball area for drag and srp, >= 0 */
     double cd;                /**< cannonball drag coefficient, >= 0 */
@@ -293,16 +294,16 @@ typedef struct {
 typedef struct {
     nadir_sc_t sc;                 /**< copy of the spacecraft */
     nadir_prop_cfg_t cfg;          /**< copy of the configuration */
-    double inertia_rf_kg_m2[3][3];     /**< I' = I - sum J a a^T */
-    double inertia_rf_inv[3][3];       /**< (I')^-1 */
+    double inertia_reduced_kg_m2[3][3];     /**< I' = I - sum J a a^T */
+    double inertia_reduced_inv_per_kg_m2[3][3];       /**< (I')^-1 */
     double gm_central_m3_s2;       /**< GM of the central term in use */
     uint32_t force_sig;            /**< signature of the orbit force model */
     /** per surface: cd A, A (1 - rs), 2 A rs, 2 A rd / 3 (torque sums) */
-    double surf_k[NADIR_MAX_SURFACES][4];
+    double surface_coef_m2[NADIR_MAX_SURFACES][4];
     /** per surface: centre of pressure x normal, m (Body) */
-    double surf_cpxn[NADIR_MAX_SURFACES][3];
+    double surface_cp_cross_normal_m[NADIR_MAX_SURFACES][3];
     /** per wheel: 1 / J_n */
-    double wheel_inv_j[NADIR_MAX_WHEELS];
+    double wheel_inv_inertia_per_kg_m2[NADIR_MAX_WHEELS];
     nadir_orbit_work_t work;       /**< the orbit integrator's memory */
 } nadir_prop_t;
 

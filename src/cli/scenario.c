@@ -190,12 +190,12 @@ static int within(const pctx_t *c, long ln, int key, const char *v,
     return 0;
 }
 
-static int on_off(const pctx_t *c, long ln, int key, const char *v, int *out)
+static int on_off(const pctx_t *c, long ln, int key, const char *v, bool *out)
 {
     if (strcmp(v, "on") == 0) {
-        *out = 1;
+        *out = true;
     } else if (strcmp(v, "off") == 0) {
-        *out = 0;
+        *out = false;
     } else {
         return fail(c, ln, key, "'%s' is not on or off", v);
     }

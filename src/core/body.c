@@ -10,20 +10,6 @@
 #include "nadir/vecmath.h"
 #include "vec_inline.h"
 
-int nadir_body_finite(const double *v, size_t n)
-{
-    size_t i;
-    if (n > NADIR_BODY_FINITE_MAX) {
-        return 0;
-    }
-    for (i = 0; i < n; i++) {               /* bound: n <= NADIR_BODY_FINITE_MAX */
-        if (!isfinite(v[i])) {
-            return 0;
-        }
-    }
-    return 1;
-}
-
 static int is_unit(const double v[3])
 {
     return fabs(nadir_vec3_norm(v) - 1.0) <= NADIR_UNIT_TOL;

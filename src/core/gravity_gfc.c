@@ -305,8 +305,8 @@ nadir_status_t nadir_gfc_begin(nadir_gfc_parser_t *parser, int degree)
     parser->want_degree = degree;
     parser->max_degree = -1;
     parser->line = 0;
-    parser->in_data = 0;
-    parser->done = 0;
+    parser->in_data = false;
+    parser->done = false;
     parser->seen_keys = 0;
     parser->error = NADIR_GFC_OK;
     parser->status = NADIR_OK;
@@ -366,7 +366,7 @@ static nadir_status_t header_line(nadir_gfc_parser_t *p, const token_t *tok,
             return fail(p, NADIR_GFC_EDEGREE, NADIR_ERANGE, p->want_degree,
                         -1);
         }
-        p->in_data = 1;
+        p->in_data = true;
         return NADIR_OK;
     }
     key = key_bit(&tok[0]);
@@ -553,7 +553,7 @@ nadir_status_t nadir_gfc_finish(nadir_gfc_parser_t *parser,
     if (!bit_get(parser->seen, 0)) {
         parser->work.c[0] = 1.0;
     }
-    parser->done = 1;
+    parser->done = true;
     *model = parser->work;
     return NADIR_OK;
 }

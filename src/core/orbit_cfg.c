@@ -55,8 +55,7 @@ nadir_status_t nadir_orbit_check_cfg(const nadir_prop_cfg_t *cfg)
     default:
         return NADIR_EINVAL;
     }
-    if ((cfg->drag != 0 && cfg->drag != 1) || (cfg->srp != 0 && cfg->srp != 1)
-        || (cfg->third_body & ~(NADIR_THIRD_SUN | NADIR_THIRD_MOON)) != 0) {
+    if ((cfg->third_body & ~(NADIR_THIRD_SUN | NADIR_THIRD_MOON)) != 0) {
         return NADIR_EINVAL;
     }
     if (!(isfinite(cfg->area_m2) && cfg->area_m2 >= 0.0)
@@ -105,8 +104,8 @@ uint32_t nadir_orbit_force_sig(const nadir_prop_cfg_t *cfg)
     int32_t iv[5];
     iv[0] = (int32_t)cfg->gravity;
     iv[1] = (int32_t)cfg->degree;
-    iv[2] = (int32_t)cfg->drag;
-    iv[3] = (int32_t)cfg->srp;
+    iv[2] = cfg->drag ? 1 : 0;
+    iv[3] = cfg->srp ? 1 : 0;
     iv[4] = (int32_t)cfg->third_body;
     h = fnv(h, iv, sizeof iv);
     h = fnv(h, &cfg->gm_m3_s2, sizeof(double));

@@ -200,25 +200,25 @@ nadir_status_t nadir_prop_init(nadir_prop_t *p, const nadir_sc_t *sc,
                           ? cfg->field.gm_m3_s2 : cfg->gm_m3_s2;
     p->force_sig = nadir_orbit_force_sig(cfg);
     for (n = 0; n < NADIR_MAX_WHEELS; n++) {
-        p->wheel_inv_j[n] = (n < sc->n_wheels) ? 1.0 / sc->wheels[n].inertia_kg_m2 : 0.0;
+        p->wheel_inv_inertia_per_kg_m2[n] = (n < sc->n_wheels) ? 1.0 / sc->wheels[n].inertia_kg_m2 : 0.0;
     }
     for (n = 0; n < NADIR_MAX_SURFACES; n++) {
-        double *k = p->surf_k[n];
+        double *k = p->surface_coef_m2[n];
         k[0] = k[1] = k[2] = k[3] = 0.0;
-        p->surf_cpxn[n][0] = p->surf_cpxn[n][1] = p->surf_cpxn[n][2] = 0.0;
+        p->surface_cp_cross_normal_m[n][0] = p->surface_cp_cross_normal_m[n][1] = p->surface_cp_cross_normal_m[n][2] = 0.0;
         if (n < sc->n_surfaces) {
             const nadir_surface_t *f = &sc->surfaces[n];
             k[0] = f->cd * f->area_m2;
             k[1] = f->area_m2 * (1.0 - f->rho_spec);
             k[2] = 2.0 * f->area_m2 * f->rho_spec;
             k[3] = 2.0 * f->area_m2 * f->rho_diff / 3.0;
-            nadir_vec3_cross(f->cp_body_m, f->normal_body, p->surf_cpxn[n]);
+            nadir_vec3_cross(f->cp_body_m, f->normal_body, p->surface_cp_cross_normal_m[n]);
         }
     }
     for (i = 0; i < 3; i++) {
         for (j = 0; j < 3; j++) {
-            p->inertia_rf_kg_m2[i][j] = ip[i][j];
-            p->inertia_rf_inv[i][j] = inv[i][j];
+            p->inertia_reduced_kg_m2[i][j] = ip[i][j];
+            p->inertia_reduced_inv_per_kg_m2[i][j] = inv[i][j];
         }
     }
     memset(&p->work, 0, sizeof p->work);
@@ -347,7 +347,7 @@ static void orbit_interp(const ctx_t *c, double tau, double r[3])
 static double wheel_rel_speed(const nadir_prop_t *p, size_t n, double h,
                               const double wb[3])
 {
-    return h * p->wheel_inv_j[n] - nadir_vec3_dot(p->sc.wheels[n].axis_body, wb);
+    return h * p->wheel_inv_inertia_per_kg_m2[n] - nadir_vec3_dot(p->sc.wheels[n].axis_body, wb);
 }
 
 static double friction(const nadir_wheel_t *w, double omega)
@@ -400,7 +400,7 @@ static void att_rate(const nadir_prop_t *p, const double y[], double rm[3][3],
     for (n = 0; n < sc->n_wheels; n++) {          /* bound: NADIR_MAX_WHEELS */
         nadir_vec3_axpy(hr, -y[7 + n], sc->wheels[n].axis_body, hr);
     }
-    cmat_vec(p->inertia_rf_inv, hr, wb);
+    cmat_vec(p->inertia_reduced_inv_per_kg_m2, hr, wb);
 }
 
 /* External torque on the body at time tau into the outer step, Body.
@@ -443,7 +443,7 @@ static void ext_torque(const ctx_t *c, double tau, double rm[3][3],
                 const nadir_surface_t *f = &sc->surfaces[n];
                 double ca = nadir_vec3_dot(f->normal_body, vb);
                 if (ca > 0.0) {
-                    nadir_vec3_axpy(aa, p->surf_k[n][0] * ca, f->cp_body_m, aa);
+                    nadir_vec3_axpy(aa, p->surface_coef_m2[n][0] * ca, f->cp_body_m, aa);
                 }
             }
             nadir_vec3_cross(aa, vb, t);
@@ -453,11 +453,11 @@ static void ext_torque(const ctx_t *c, double tau, double rm[3][3],
             nadir_mat3_mul_vec(rm, c->sun, sb);
             for (n = 0; n < sc->n_surfaces; n++) {    /* bound: NADIR_MAX_SURFACES */
                 const nadir_surface_t *f = &sc->surfaces[n];
-                const double *k = p->surf_k[n];
+                const double *k = p->surface_coef_m2[n];
                 double cs = nadir_vec3_dot(f->normal_body, sb);
                 if (cs > 0.0) {
                     nadir_vec3_axpy(as, k[1] * cs, f->cp_body_m, as);
-                    nadir_vec3_axpy(an, cs * (k[2] * cs + k[3]), p->surf_cpxn[n], an);
+                    nadir_vec3_axpy(an, cs * (k[2] * cs + k[3]), p->surface_cp_cross_normal_m[n], an);
                 }
             }
             nadir_vec3_cross(as, sb, t);
@@ -523,7 +523,7 @@ static void att_accel(const ctx_t *c, double tau, const double y[],
     }
     nadir_vec3_cross(wb, hb, wxh);
     nadir_vec3_axpy(rhs, -1.0, wxh, rhs);
-    cmat_vec(c->p->inertia_rf_inv, rhs, wdot);
+    cmat_vec(c->p->inertia_reduced_inv_per_kg_m2, rhs, wdot);
 }
 
 NADIR_NOINLINE static void att_substep(const ctx_t *c, double tau0, double y[],
@@ -798,7 +798,7 @@ NADIR_NOINLINE static nadir_status_t attitude_step(const nadir_prop_t *p, nadir_
     {
         /* H_I = R^T (I' w_B + sum h_n a_n) */
         double hb[3];
-        cmat_vec(p->inertia_rf_kg_m2, wb, hb);
+        cmat_vec(p->inertia_reduced_kg_m2, wb, hb);
         for (n = 0; n < nw; n++) {                /* bound: NADIR_MAX_WHEELS */
             const nadir_wheel_t *w = &p->sc.wheels[n];
             y[7 + n] = w->inertia_kg_m2
