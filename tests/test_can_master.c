@@ -159,7 +159,7 @@ static void setup(size_t n, const nadir_rw_master_cfg_t *cfg, int sync_mode)
     bus.nn = n;
     CHECK_EQ_INT(nadir_rw_master_init(&bus.m, cfg, n, master_tx, &bus, bus.now),
                  NADIR_OK);
-    rw_node_default_cfg(&nc);
+    rw_node_cfg_default(&nc);
     nc.sync_mode = sync_mode;
     for (i = 0; i < n; i++) {
         CHECK_EQ_INT(rw_node_init(&bus.node[i], &nc, (uint8_t)(i + 1), bus.now), 0);
@@ -537,7 +537,7 @@ static void test_sync_mode(void)
     nadir_rw_master_cfg_t cfg;
     nadir_wheel_cmd_t c;
     unsigned before;
-    nadir_rw_master_default_cfg(&cfg);
+    nadir_rw_master_cfg_default(&cfg);
     cfg.use_sync = 1;
     cfg.status_period_ns = 20 * MS; /* statuses come with the 20 ms commands */
     setup(2, &cfg, 1);
@@ -608,8 +608,8 @@ static void test_errors(void)
     nadir_wheel_status_t st[NADIR_MAX_WHEELS];
     nadir_rw_event_t ev[4];
     unsigned k;
-    nadir_rw_master_default_cfg(&cfg);
-    nadir_rw_master_default_cfg(NULL);
+    nadir_rw_master_cfg_default(&cfg);
+    nadir_rw_master_cfg_default(NULL);
     CHECK_EQ_INT(nadir_rw_master_init(NULL, &cfg, 1, master_tx, &bus, 0), NADIR_EINVAL);
     CHECK_EQ_INT(nadir_rw_master_init(&m, &cfg, 1, NULL, &bus, 0), NADIR_EINVAL);
     CHECK_EQ_INT(nadir_rw_master_init(&m, &cfg, 0, master_tx, &bus, 0), NADIR_ELIMIT);
@@ -713,12 +713,12 @@ static void test_wheel_model(void)
     nadir_rwbus_msg_t m;
     uint64_t t = 0;
     unsigned k;
-    rw_node_default_cfg(&nc);
+    rw_node_cfg_default(&nc);
     CHECK_EQ_INT(rw_node_init(&n, &nc, 0, 0), -1);
     CHECK_EQ_INT(rw_node_init(&n, &nc, NADIR_MAX_WHEELS + 1, 0), -1);
     nc.inertia_kg_m2 = 0.0;
     CHECK_EQ_INT(rw_node_init(&n, &nc, 1, 0), -1);
-    rw_node_default_cfg(&nc);
+    rw_node_cfg_default(&nc);
     CHECK_EQ_INT(rw_node_init(&n, &nc, 1, 0), 0);
     rw_node_step(&n, t, node_tx, &bus);                           /* boot-up */
     rw_node_rx(&n, &(nadir_can_frame_t){0, 2, 0, {0x01, 0}}, t); /* start */

@@ -414,7 +414,7 @@ int main(int argc, char **argv)
     size_t i;
     int a, rc;
 
-    rw_node_default_cfg(&nc);
+    rw_node_cfg_default(&nc);
     e.tele_period_ns = 10000000ULL;
     e.ctl_fd = -1;
     for (a = 1; a < argc; a++) {

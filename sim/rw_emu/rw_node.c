@@ -12,7 +12,7 @@
 #define THERMAL_TAU_S 60.0
 #define UNDERVOLT_V 20.0
 
-void rw_node_default_cfg(rw_node_cfg_t *c)
+void rw_node_cfg_default(rw_node_cfg_t *c)
 {
     c->inertia_kg_m2 = 1e-4;
     c->max_torque_N_m = 5e-3;

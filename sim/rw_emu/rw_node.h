@@ -101,7 +101,7 @@ typedef struct {
 
 /** Default parameters: a 50 mN m s class wheel (J 1e-4 kg m^2, 5 mN m,
  *  600 rad/s), 10 ms status, 100 ms housekeeping and heartbeat. */
-void rw_node_default_cfg(rw_node_cfg_t *cfg);
+void rw_node_cfg_default(rw_node_cfg_t *cfg);
 
 /** Power on node id (1..NADIR_MAX_WHEELS) at now_ns at rest; it sends its
  *  boot-up at the next step.  Returns 0, or -1 for a bad id or cfg. */

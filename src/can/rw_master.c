@@ -21,7 +21,7 @@
 #define EINVAL 22
 #endif
 
-void nadir_rw_master_default_cfg(nadir_rw_master_cfg_t *cfg)
+void nadir_rw_master_cfg_default(nadir_rw_master_cfg_t *cfg)
 {
     if (cfg == NULL) {
         return;
@@ -144,7 +144,7 @@ nadir_status_t nadir_rw_master_init(nadir_rw_master_t *m,
         return NADIR_EINVAL;
     }
     if (cfg == NULL) {
-        nadir_rw_master_default_cfg(&c);
+        nadir_rw_master_cfg_default(&c);
     } else {
         c = *cfg;
     }

@@ -41,7 +41,7 @@ extern "C" {
  *  Must not block. */
 typedef int (*nadir_can_tx_fn)(void *ctx, const nadir_can_frame_t *f);
 
-/** Supervision settings (nadir_rw_master_default_cfg gives the defaults
+/** Supervision settings (nadir_rw_master_cfg_default gives the defaults
  *  of docs/rwbus.md). */
 typedef struct {
     uint64_t status_period_ns;    /**< wheels' status period (10 ms) */
@@ -166,7 +166,7 @@ typedef struct {
  *                1 s, fault hold 1 s, babbling above 60 frames in 100 ms,
  *                temperature limit 80 degC, speed unchecked, no SYNC.
  */
-void nadir_rw_master_default_cfg(nadir_rw_master_cfg_t *cfg);
+void nadir_rw_master_cfg_default(nadir_rw_master_cfg_t *cfg);
 
 /**
  * Start supervising wheels 1..n.

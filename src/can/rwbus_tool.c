@@ -483,7 +483,7 @@ static int cmd_master(int argc, char **argv)
                         "[--timeout S] [--sync] [-q]\n");
         return 2;
     }
-    nadir_rw_master_default_cfg(&cfg);
+    nadir_rw_master_cfg_default(&cfg);
     memset(&cmd, 0, sizeof cmd);
     cmd.timeout_s = 0.2;
     for (a = 3; a < argc; a++) {

@@ -35,7 +35,7 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
     nadir_rwbus_stats_t stats;
     uint64_t now = 1000000000ull;
     size_t off;
-    nadir_rw_master_default_cfg(&cfg);
+    nadir_rw_master_cfg_default(&cfg);
     if (nadir_rw_master_init(&m, &cfg, N_WHEELS, tx_none, NULL, now) != NADIR_OK) {
         abort();
     }

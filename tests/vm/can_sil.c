@@ -384,7 +384,7 @@ int main(int argc, char **argv)
     }
 
     /* the driver first, so that it sees the wheels boot */
-    nadir_rw_master_default_cfg(&cfg);
+    nadir_rw_master_cfg_default(&cfg);
     cfg.fault_hold_ns = 300 * MS;
     rc = nadir_can_wheels_open_cfg(&cw, ifname, NW, &cfg, &wif);
     if (rc != 0) {
