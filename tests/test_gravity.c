@@ -548,17 +548,17 @@ static nadir_status_t feed(const char *const *lines, size_t n, int degree,
                            nadir_gravity_model_t *out)
 {
     size_t i;
-    nadir_status_t st = nadir_gfc_begin(&g_parser, degree);
+    nadir_status_t st = nadir_gravity_gfc_begin(&g_parser, degree);
     if (st != NADIR_OK) {
         return st;
     }
     for (i = 0; i < n; i++) {
-        st = nadir_gfc_line(&g_parser, lines[i], strlen(lines[i]));
+        st = nadir_gravity_gfc_line(&g_parser, lines[i], strlen(lines[i]));
         if (st != NADIR_OK) {
             return st;
         }
     }
-    return nadir_gfc_finish(&g_parser, out);
+    return nadir_gravity_gfc_finish(&g_parser, out);
 }
 
 static double ulps(double got, double want);
@@ -621,11 +621,11 @@ static void test_gfc_valid(void)
     /* A line need not be NUL-terminated: len bytes are read, no more. */
     {
         char buf[64];
-        CHECK_EQ_INT(nadir_gfc_begin(&g_parser, 0), NADIR_OK);
+        CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, 0), NADIR_OK);
         memcpy(buf, "radius 6378137.0XXXX", 20);
-        CHECK_EQ_INT(nadir_gfc_line(&g_parser, buf, 16), NADIR_OK);
+        CHECK_EQ_INT(nadir_gravity_gfc_line(&g_parser, buf, 16), NADIR_OK);
         CHECK_NEAR(g_parser.work.radius_m, 6378137.0, 0.0);
-        CHECK_EQ_INT(nadir_gfc_line(&g_parser, NULL, 0), NADIR_OK);
+        CHECK_EQ_INT(nadir_gravity_gfc_line(&g_parser, NULL, 0), NADIR_OK);
     }
 
     /* A NUL byte anywhere in a line (header or data, at every position,
@@ -645,9 +645,9 @@ static void test_gfc_valid(void)
                 size_t i, npre = (li == 0) ? 2 : 4;
                 nadir_gravity_model_t before_work;
                 uint8_t before_seen[sizeof g_parser.seen];
-                CHECK_EQ_INT(nadir_gfc_begin(&g_parser, 2), NADIR_OK);
+                CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, 2), NADIR_OK);
                 for (i = 0; i < npre; i++) {
-                    (void)nadir_gfc_line(&g_parser, pre[i], strlen(pre[i]));
+                    (void)nadir_gravity_gfc_line(&g_parser, pre[i], strlen(pre[i]));
                 }
                 CHECK_EQ_INT(g_parser.error, NADIR_GFC_OK);
                 memcpy(&before_work, &g_parser.work, sizeof before_work);
@@ -655,7 +655,7 @@ static void test_gfc_valid(void)
                 memcpy(buf, l, len);
                 buf[pos] = '\0';
                 tried++;
-                if (nadir_gfc_line(&g_parser, buf, len) == NADIR_EINVAL
+                if (nadir_gravity_gfc_line(&g_parser, buf, len) == NADIR_EINVAL
                     && g_parser.error == NADIR_GFC_ENUL
                     && g_parser.error_line == g_parser.line
                     && memcmp(&before_work, &g_parser.work, sizeof before_work) == 0
@@ -664,7 +664,7 @@ static void test_gfc_valid(void)
                 }
                 memset(&g_model2, 0x5a, sizeof g_model2);
                 memcpy(&g_model, &g_model2, sizeof g_model);
-                CHECK_EQ_INT(nadir_gfc_finish(&g_parser, &g_model), NADIR_EINVAL);
+                CHECK_EQ_INT(nadir_gravity_gfc_finish(&g_parser, &g_model), NADIR_EINVAL);
                 CHECK(memcmp(&g_model, &g_model2, sizeof g_model) == 0);
             }
         }
@@ -691,13 +691,13 @@ static void test_gfc_file(void)
         printf("     run from the repository root\n");
         return;
     }
-    CHECK_EQ_INT(nadir_gfc_begin(&g_parser, 4), NADIR_OK);
+    CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, 4), NADIR_OK);
     while (st == NADIR_OK && fgets(buf, sizeof buf, f) != NULL) {
-        st = nadir_gfc_line(&g_parser, buf, strlen(buf));
+        st = nadir_gravity_gfc_line(&g_parser, buf, strlen(buf));
     }
     fclose(f);
     CHECK_EQ_INT(st, NADIR_OK);
-    CHECK_EQ_INT(nadir_gfc_finish(&g_parser, &g_model), NADIR_OK);
+    CHECK_EQ_INT(nadir_gravity_gfc_finish(&g_parser, &g_model), NADIR_OK);
     CHECK_EQ_INT(g_parser.line, SMALL_N);
     CHECK_EQ_INT(feed(small_gfc, SMALL_N, 4, &g_model2), NADIR_OK);
     for (k = 0; k < NADIR_GRAVITY_NCOEF; k++) {
@@ -970,9 +970,9 @@ static void test_gfc_malformed(void)
         CHECK_EQ_INT(g_parser.error_m, bc->m);
         CHECK(same);
         /* Sticky: later lines and finish give the same status. */
-        st2 = nadir_gfc_line(&g_parser, "gfc 2 0 0 0", 11);
+        st2 = nadir_gravity_gfc_line(&g_parser, "gfc 2 0 0 0", 11);
         CHECK_EQ_INT(st2, bc->status);
-        st2 = nadir_gfc_finish(&g_parser, &g_model);
+        st2 = nadir_gravity_gfc_finish(&g_parser, &g_model);
         CHECK_EQ_INT(st2, bc->status);
         CHECK_EQ_INT(g_parser.error_line, bc->line);
         CHECK(memcmp(&g_model, &g_model2, sizeof g_model) == 0);
@@ -989,18 +989,18 @@ static void test_gfc_malformed(void)
         static char longl[NADIR_GFC_MAX_LINE + 8];
         memset(longl, ' ', sizeof longl);
         longl[0] = 'x';
-        CHECK_EQ_INT(nadir_gfc_begin(&g_parser, 2), NADIR_OK);
-        CHECK_EQ_INT(nadir_gfc_line(&g_parser, longl, NADIR_GFC_MAX_LINE),
+        CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, 2), NADIR_OK);
+        CHECK_EQ_INT(nadir_gravity_gfc_line(&g_parser, longl, NADIR_GFC_MAX_LINE),
                      NADIR_OK);
         longl[NADIR_GFC_MAX_LINE] = '\n';
-        CHECK_EQ_INT(nadir_gfc_line(&g_parser, longl, NADIR_GFC_MAX_LINE + 1),
+        CHECK_EQ_INT(nadir_gravity_gfc_line(&g_parser, longl, NADIR_GFC_MAX_LINE + 1),
                      NADIR_OK);
-        CHECK_EQ_INT(nadir_gfc_line(&g_parser, longl, NADIR_GFC_MAX_LINE + 2),
+        CHECK_EQ_INT(nadir_gravity_gfc_line(&g_parser, longl, NADIR_GFC_MAX_LINE + 2),
                      NADIR_EINVAL);
         CHECK_EQ_INT(g_parser.error, NADIR_GFC_ELONG);
         CHECK_EQ_INT(g_parser.error_line, 3);
-        CHECK_EQ_INT(nadir_gfc_begin(&g_parser, 2), NADIR_OK);
-        CHECK_EQ_INT(nadir_gfc_line(&g_parser, longl, sizeof longl),
+        CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, 2), NADIR_OK);
+        CHECK_EQ_INT(nadir_gravity_gfc_line(&g_parser, longl, sizeof longl),
                      NADIR_EINVAL);
         CHECK_EQ_INT(g_parser.error, NADIR_GFC_ELONG);
     }
@@ -1009,28 +1009,28 @@ static void test_gfc_malformed(void)
     {
         static const char *const ok[] = {HDR, "end_of_head", D2};
         CHECK_EQ_INT(feed(ok, 7, 2, &g_model), NADIR_OK);
-        CHECK_EQ_INT(nadir_gfc_line(&g_parser, "gfc 2 0 0 0", 11),
+        CHECK_EQ_INT(nadir_gravity_gfc_line(&g_parser, "gfc 2 0 0 0", 11),
                      NADIR_EINVAL);
         CHECK_EQ_INT(g_parser.error, NADIR_GFC_EDONE);
         CHECK_EQ_INT(g_parser.error_line, 8);
         CHECK_EQ_INT(feed(ok, 7, 2, &g_model), NADIR_OK);
         g_model2 = g_model;
-        CHECK_EQ_INT(nadir_gfc_finish(&g_parser, &g_model), NADIR_EINVAL);
+        CHECK_EQ_INT(nadir_gravity_gfc_finish(&g_parser, &g_model), NADIR_EINVAL);
         CHECK_EQ_INT(g_parser.error, NADIR_GFC_EDONE);
         CHECK(memcmp(&g_model, &g_model2, sizeof g_model) == 0);
     }
 
     /* Argument errors. */
-    CHECK_EQ_INT(nadir_gfc_begin(NULL, 2), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_gfc_begin(&g_parser, -1), NADIR_ERANGE);
-    CHECK_EQ_INT(nadir_gfc_begin(&g_parser, NADIR_MAX_GRAVITY_DEGREE + 1),
+    CHECK_EQ_INT(nadir_gravity_gfc_begin(NULL, 2), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, -1), NADIR_ERANGE);
+    CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, NADIR_MAX_GRAVITY_DEGREE + 1),
                  NADIR_ELIMIT);
-    CHECK_EQ_INT(nadir_gfc_begin(&g_parser, 2), NADIR_OK);
-    CHECK_EQ_INT(nadir_gfc_line(NULL, "x", 1), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_gfc_line(&g_parser, NULL, 3), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, 2), NADIR_OK);
+    CHECK_EQ_INT(nadir_gravity_gfc_line(NULL, "x", 1), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_gravity_gfc_line(&g_parser, NULL, 3), NADIR_EINVAL);
     CHECK_EQ_INT(g_parser.error, NADIR_GFC_OK);
-    CHECK_EQ_INT(nadir_gfc_finish(NULL, &g_model), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_gfc_finish(&g_parser, NULL), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_gravity_gfc_finish(NULL, &g_model), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_gravity_gfc_finish(&g_parser, NULL), NADIR_EINVAL);
     CHECK_EQ_INT(g_parser.error, NADIR_GFC_OK);
 
     /* Every error has its own text. */
@@ -1134,7 +1134,7 @@ int main(void)
     CHECK_EQ_INT(nadir_gravity_load_egm2008(&g_model,
                                             NADIR_GRAVITY_EGM2008_DEGREE),
                  NADIR_ELIMIT);
-    CHECK_EQ_INT(nadir_gfc_begin(&g_parser, NADIR_MAX_GRAVITY_DEGREE + 1),
+    CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, NADIR_MAX_GRAVITY_DEGREE + 1),
                  NADIR_ELIMIT);
     CHECK_EQ_INT(nadir_gravity_load_egm2008(&g_model,
                                             NADIR_MAX_GRAVITY_DEGREE),

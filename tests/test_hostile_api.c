@@ -198,24 +198,24 @@ static nadir_prop_t g_p;      /* a prepared propagator (read only) */
 static nadir_status_t w_gg(const double *in, unsigned mask, double *out)
 {
     double in3[3][3] = {{in[4], in[5], in[6]}, {in[7], in[8], in[9]}, {in[10], in[11], in[12]}};
-    return nadir_torque_gravity_gradient(in[0], P(0, in + 1), mask & 2u ? NULL : in3,
+    return nadir_body_torque_gravity_gradient(in[0], P(0, in + 1), mask & 2u ? NULL : in3,
                                          P(2, out));
 }
 static nadir_status_t w_aero(const double *in, unsigned mask, double *out)
 {
-    return nadir_torque_aero(P(0, &g_sc), in[0], P(1, in + 1), out, P(2, out + 3));
+    return nadir_body_torque_aero(P(0, &g_sc), in[0], P(1, in + 1), out, P(2, out + 3));
 }
 static nadir_status_t w_srp(const double *in, unsigned mask, double *out)
 {
-    return nadir_torque_srp(P(0, &g_sc), in[0], P(1, in + 1), out, P(2, out + 3));
+    return nadir_body_torque_srp(P(0, &g_sc), in[0], P(1, in + 1), out, P(2, out + 3));
 }
 static nadir_status_t w_mom(const double *in, unsigned mask, double *out)
 {
-    return nadir_sc_momentum(P(0, &g_sc), P(1, in), P(2, in + 3), P(3, out));
+    return nadir_body_momentum(P(0, &g_sc), P(1, in), P(2, in + 3), P(3, out));
 }
 static nadir_status_t w_energy(const double *in, unsigned mask, double *out)
 {
-    return nadir_sc_energy(P(0, &g_sc), P(1, in), P(2, in + 3), P(3, out));
+    return nadir_body_energy(P(0, &g_sc), P(1, in), P(2, in + 3), P(3, out));
 }
 static nadir_status_t w_pm(const double *in, unsigned mask, double *out)
 {
@@ -359,12 +359,12 @@ static nadir_status_t w_oacc(const double *in, unsigned mask, double *out)
 }
 
 static const wrap_t wraps[] = {
-    {"nadir_torque_gravity_gradient", w_gg, 13, 3, 3,
+    {"nadir_body_torque_gravity_gradient", w_gg, 13, 3, 3,
      {3.986004418e14, 7e6, 1e5, -2e5, 4, 0.1, 0, 0.1, 5, 0, 0, 0, 3}},
-    {"nadir_torque_aero", w_aero, 4, 3, 6, {1e-11, 100.0, 7500.0, 10.0}},
-    {"nadir_torque_srp", w_srp, 4, 3, 6, {4.5e-6, 0.6, 0.8, 0.0}},
-    {"nadir_sc_momentum", w_mom, 7, 4, 3, {0.01, 0.02, -0.03, 100, -50, 20, 0}},
-    {"nadir_sc_energy", w_energy, 7, 4, 1, {0.01, 0.02, -0.03, 100, -50, 20, 0}},
+    {"nadir_body_torque_aero", w_aero, 4, 3, 6, {1e-11, 100.0, 7500.0, 10.0}},
+    {"nadir_body_torque_srp", w_srp, 4, 3, 6, {4.5e-6, 0.6, 0.8, 0.0}},
+    {"nadir_body_momentum", w_mom, 7, 4, 3, {0.01, 0.02, -0.03, 100, -50, 20, 0}},
+    {"nadir_body_energy", w_energy, 7, 4, 1, {0.01, 0.02, -0.03, 100, -50, 20, 0}},
     {"nadir_gravity_accel_point_mass", w_pm, 4, 2, 4, {3.986004418e14, 7e6, 1e5, -2e5}},
     {"nadir_gravity_accel_zonal", w_zonal, 10, 3, 4,
      {3.986004418e14, 6378137.0, 1.08263e-3, -2.53e-6, -1.62e-6, -2.3e-7, 5.4e-7,
@@ -486,7 +486,7 @@ static void test_functions(void)
         CHECK_EQ_INT(nadir_prop_init(NULL, &sc, &cfg), NADIR_EINVAL);
         CHECK_EQ_INT(nadir_prop_init(&p, NULL, &cfg), NADIR_EINVAL);
         CHECK_EQ_INT(nadir_prop_init(&p, &sc, NULL), NADIR_EINVAL);
-        CHECK_EQ_INT(nadir_sc_check(NULL), NADIR_EINVAL);
+        CHECK_EQ_INT(nadir_body_check(NULL), NADIR_EINVAL);
         CHECK_EQ_INT(nadir_state_init(NULL, &p, epoch(), R0, V0, Q0, W0, WS0), NADIR_EINVAL);
         CHECK_EQ_INT(nadir_state_init(&s, NULL, epoch(), R0, V0, Q0, W0, WS0), NADIR_EINVAL);
         CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), NULL, V0, Q0, W0, WS0), NADIR_EINVAL);
@@ -1305,7 +1305,7 @@ int main(void)
     {
         nadir_prop_cfg_t cfg;
         make_cfg(&cfg);
-        CHECK_EQ_INT(nadir_sc_check(&g_sc), NADIR_OK);
+        CHECK_EQ_INT(nadir_body_check(&g_sc), NADIR_OK);
         CHECK_EQ_INT(nadir_prop_init(&g_p, &g_sc, &cfg), NADIR_OK);
     }
     test_functions();

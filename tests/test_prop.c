@@ -45,7 +45,7 @@ static void h_inertial(const nadir_sc_t *sc, const nadir_state_t *s, double h[3]
 {
     double wb[3], hb[3];
     (void)nadir_state_w_body(s, wb);
-    (void)nadir_sc_momentum(sc, wb, s->wheel_speed_rad_s, hb);
+    (void)nadir_body_momentum(sc, wb, s->wheel_speed_rad_s, hb);
     nadir_quat_to_source(s->att[NADIR_FRAME_ICRF].q_frame_body, hb, h);
 }
 
@@ -53,7 +53,7 @@ static double energy(const nadir_sc_t *sc, const nadir_state_t *s)
 {
     double wb[3], e = 0.0;
     (void)nadir_state_w_body(s, wb);
-    (void)nadir_sc_energy(sc, wb, s->wheel_speed_rad_s, &e);
+    (void)nadir_body_energy(sc, wb, s->wheel_speed_rad_s, &e);
     return e;
 }
 
@@ -160,7 +160,7 @@ static void run_invariants(const char *what, const nadir_sc_t *sc,
         double hb[3], wb[3];
         h_inertial(sc, &s, h);
         (void)nadir_state_w_body(&s, wb);
-        (void)nadir_sc_momentum(sc, wb, s.wheel_speed_rad_s, hb);
+        (void)nadir_body_momentum(sc, wb, s.wheel_speed_rad_s, hb);
         printf("%s: %.2f d, dt %g s: max |dH|/|H| %.3g, |H| drift %.3g,"
                " max |dT|/T %.3g\n", what, days, dt, dh_max,
                fabs(nadir_vec3_norm(h) - nadir_vec3_norm(h0)) / nadir_vec3_norm(h0),
@@ -374,7 +374,7 @@ static void test_wheel_limits(void)
     sp[0] = 100.0;
     (void)nadir_state_init(&s, &p, epoch(), R_LEO, V_LEO, q0, w0, sp);
     (void)nadir_state_w_body(&s, w0);
-    (void)nadir_sc_momentum(&sc, w0, s.wheel_speed_rad_s, h0);
+    (void)nadir_body_momentum(&sc, w0, s.wheel_speed_rad_s, h0);
     cmd.wheel_torque_N_m[0] = 0.01;
     CHECK_EQ_INT(nadir_prop_step(&p, &s, NULL, &cmd, 1.0), NADIR_LIMITED);
     CHECK((s.flags & NADIR_FLAG_WHEEL_SPEED_LIMIT) != 0);
@@ -425,8 +425,8 @@ static void test_control_torque(void)
 /* The propagator's torque sums (prop.c, torque only, factors prepared by
  * nadir_prop_init) against the public force-and-torque functions: the
  * state's angular acceleration after one step is I^-1 (tau - w x I w) at
- * the step's end, with tau from nadir_torque_gravity_gradient,
- * nadir_torque_aero and nadir_torque_srp at the final attitude. */
+ * the step's end, with tau from nadir_body_torque_gravity_gradient,
+ * nadir_body_torque_aero and nadir_body_torque_srp at the final attitude. */
 static void test_surface_torques_match(void)
 {
     nadir_sc_t sc = sc_diag(0.2, 0.25, 0.1);
@@ -475,11 +475,11 @@ static void test_surface_torques_match(void)
     nadir_mat3_mul_vec(rm, env.sun_icrf, sb);
     nadir_mat3_mul_vec(rm, s.pos[NADIR_FRAME_ICRF].r_m, rb);
     memcpy(in, sc.inertia_kg_m2, sizeof in);
-    CHECK_EQ_INT(nadir_torque_gravity_gradient(p.gm_central_m3_s2, rb, in, t), NADIR_OK);
+    CHECK_EQ_INT(nadir_body_torque_gravity_gradient(p.gm_central_m3_s2, rb, in, t), NADIR_OK);
     nadir_vec3_axpy(tau, 1.0, t, tau);
-    CHECK_EQ_INT(nadir_torque_aero(&sc, env.density_kg_m3, vb, NULL, t), NADIR_OK);
+    CHECK_EQ_INT(nadir_body_torque_aero(&sc, env.density_kg_m3, vb, NULL, t), NADIR_OK);
     nadir_vec3_axpy(tau, 1.0, t, tau);
-    CHECK_EQ_INT(nadir_torque_srp(&sc, env.solar_flux_W_m2 / NADIR_C_M_S, sb, NULL, t),
+    CHECK_EQ_INT(nadir_body_torque_srp(&sc, env.solar_flux_W_m2 / NADIR_C_M_S, sb, NULL, t),
                  NADIR_OK);
     nadir_vec3_axpy(tau, 1.0, t, tau);
     (void)nadir_state_w_body(&s, wb);

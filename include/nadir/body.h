@@ -4,7 +4,7 @@
  * docs/algorithm.md §1.2; docs/conventions.md §6 and §7).
  *
  * The caller owns every struct.  A nadir_sc_t is checked once by
- * nadir_sc_check (or by nadir_prop_init, which calls it) and is then read
+ * nadir_body_check (or by nadir_prop_init, which calls it) and is then read
  * only.
  */
 #ifndef NADIR_BODY_H
@@ -86,7 +86,7 @@ typedef struct {
  *                        NADIR_MAX_SURFACES surfaces.
  * Notes:   reads only; the first problem found decides the code.
  */
-nadir_status_t nadir_sc_check(const nadir_sc_t *sc);
+nadir_status_t nadir_body_check(const nadir_sc_t *sc);
 
 /**
  * Gravity-gradient torque, tau_G = 3 mu / r^3 (r-hat x I r-hat).
@@ -103,7 +103,7 @@ nadir_status_t nadir_sc_check(const nadir_sc_t *sc);
  * Reference: Hughes, Spacecraft Attitude Dynamics (1986), §8.2, eq. (8.2.7);
  *            COSMOS §0.2 (tau_G); docs/conventions.md §7.
  */
-nadir_status_t nadir_torque_gravity_gradient(double gm_m3_s2,
+nadir_status_t nadir_body_torque_gravity_gradient(double gm_m3_s2,
                                              const double r_body_m[3],
                                              double inertia[3][3],
                                              double torque_body_N_m[3]);
@@ -119,14 +119,14 @@ nadir_status_t nadir_torque_gravity_gradient(double gm_m3_s2,
  * Returns: NADIR_OK; NADIR_EINVAL (NULL sc or torque, non-finite input,
  *          negative density, sc invalid counts); NADIR_ERANGE (density
  *          above NADIR_MAX_DENSITY_KG_M3, |v| above NADIR_MAX_SPEED_M_S).
- *          sc is read as checked by nadir_sc_check.
+ *          sc is read as checked by nadir_body_check.
  * Notes:   per plate with cos(theta) = n . v-hat > 0:
  *          F = -1/2 rho cd A |v|^2 cos(theta) v-hat, tau = c x F
  *          (docs/conventions.md §7; plates do not shadow each other).
  * Reference: COSMOS §0.2 (tau_A); Montenbruck & Gill, Satellite Orbits
  *          (2000), §3.5, eq. (3.97) for the plate drag law.
  */
-nadir_status_t nadir_torque_aero(const nadir_sc_t *sc, double density_kg_m3,
+nadir_status_t nadir_body_torque_aero(const nadir_sc_t *sc, double density_kg_m3,
                                  const double v_rel_body_m_s[3],
                                  double force_body_N[3],
                                  double torque_body_N_m[3]);
@@ -149,7 +149,7 @@ nadir_status_t nadir_torque_aero(const nadir_sc_t *sc, double density_kg_m3,
  *          Wertz, Spacecraft Attitude Determination and Control (1978),
  *          §17.2.
  */
-nadir_status_t nadir_torque_srp(const nadir_sc_t *sc, double pressure_N_m2,
+nadir_status_t nadir_body_torque_srp(const nadir_sc_t *sc, double pressure_N_m2,
                                 const double sun_body[3],
                                 double force_body_N[3],
                                 double torque_body_N_m[3]);
@@ -164,7 +164,7 @@ nadir_status_t nadir_torque_srp(const nadir_sc_t *sc, double pressure_N_m2,
  *          NADIR_ERANGE (|w| above NADIR_MAX_RATE_RAD_S, a wheel speed
  *          above NADIR_MAX_WHEEL_SPEED_RAD_S).
  */
-nadir_status_t nadir_sc_momentum(const nadir_sc_t *sc,
+nadir_status_t nadir_body_momentum(const nadir_sc_t *sc,
                                  const double w_body_rad_s[3],
                                  const double wheel_speed_rad_s[],
                                  double h_body_N_m_s[3]);
@@ -174,9 +174,9 @@ nadir_status_t nadir_sc_momentum(const nadir_sc_t *sc,
  * T = 1/2 w^T I' w + sum h_n^2 / (2 J_n), I' = I - sum J_n a_n a_n^T,
  * h_n = J_n (Omega_n + a_n . w).
  *
- * Returns: as nadir_sc_momentum.
+ * Returns: as nadir_body_momentum.
  */
-nadir_status_t nadir_sc_energy(const nadir_sc_t *sc,
+nadir_status_t nadir_body_energy(const nadir_sc_t *sc,
                                const double w_body_rad_s[3],
                                const double wheel_speed_rad_s[],
                                double *energy_J);

@@ -4,7 +4,7 @@
  *
  * Every value a caller gives (spacecraft, configuration, state, commands,
  * environment, step) is checked against these limits before anything is
- * written: nadir_sc_check and nadir_prop_init (spacecraft, configuration),
+ * written: nadir_body_check and nadir_prop_init (spacecraft, configuration),
  * nadir_state_init (state and epoch), nadir_prop_step and nadir_prop_start
  * (state, commands, environment, step).  A finite value outside its range
  * gives NADIR_ERANGE, a NaN or an infinity NADIR_EINVAL.  The result of a
@@ -26,7 +26,7 @@
 extern "C" {
 #endif
 
-/* ---- the spacecraft (nadir_sc_check) ---------------------------------- */
+/* ---- the spacecraft (nadir_body_check) ---------------------------------- */
 
 /** Smallest total mass, kg: a chip satellite is a few grams. */
 #define NADIR_MIN_MASS_KG 1e-3

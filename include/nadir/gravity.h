@@ -304,14 +304,14 @@ typedef enum {
     NADIR_GFC_EMISSING,      /**< a coefficient up to the requested degree
                                   never appeared (error_n, error_m) */
     NADIR_GFC_ENOHEAD,       /**< the input ended before end_of_head */
-    NADIR_GFC_EDONE,         /**< a line fed after nadir_gfc_finish */
+    NADIR_GFC_EDONE,         /**< a line fed after nadir_gravity_gfc_finish */
     NADIR_GFC_ENUL           /**< a NUL byte in a line */
 } nadir_gfc_error_t;
 
 /**
  * State of one parse, owned by the caller (about the size of one model).
  * The coefficients are gathered here, not in the caller's model, which
- * nadir_gfc_finish writes only when the whole file was good: a failed
+ * nadir_gravity_gfc_finish writes only when the whole file was good: a failed
  * parse never leaves a partial model anywhere the caller uses.
  * Read-only for the caller except for inspection after an error.
  */
@@ -321,7 +321,7 @@ typedef struct {
     int max_degree;               /**< max_degree of the header, -1 until */
     unsigned long line;           /**< lines fed so far */
     bool in_data;                 /**< after end_of_head */
-    bool done;                    /**< after nadir_gfc_finish */
+    bool done;                    /**< after nadir_gravity_gfc_finish */
     unsigned seen_keys;           /**< header keys met (bit mask) */
     nadir_gfc_error_t error;      /**< first error, NADIR_GFC_OK if none */
     nadir_status_t status;        /**< status of that error */
@@ -349,7 +349,7 @@ typedef struct {
  *   F. Barthelmes, C. Foerste, "The ICGEM-format", GFZ Potsdam, 2011
  *   (and its 2023 revision, format icgem2.0, static part).
  */
-nadir_status_t nadir_gfc_begin(nadir_gfc_parser_t *parser, int degree);
+nadir_status_t nadir_gravity_gfc_begin(nadir_gfc_parser_t *parser, int degree);
 
 /**
  * Feed the next line of the file.
@@ -383,7 +383,7 @@ nadir_status_t nadir_gfc_begin(nadir_gfc_parser_t *parser, int degree);
  *   decimal when its digits form an integer below 2^53 and its exponent
  *   (after them) lies within +-22, and within 2 ulp otherwise.
  */
-nadir_status_t nadir_gfc_line(nadir_gfc_parser_t *parser, const char *line,
+nadir_status_t nadir_gravity_gfc_line(nadir_gfc_parser_t *parser, const char *line,
                               size_t len);
 
 /**
@@ -401,7 +401,7 @@ nadir_status_t nadir_gfc_line(nadir_gfc_parser_t *parser, const char *line,
  *                 is missing (EMISSING, with error_n, error_m the first)
  *   NADIR_ERANGE  an error recorded before with that status
  */
-nadir_status_t nadir_gfc_finish(nadir_gfc_parser_t *parser,
+nadir_status_t nadir_gravity_gfc_finish(nadir_gfc_parser_t *parser,
                                 nadir_gravity_model_t *model);
 
 /** Short, static description of a parser error ("duplicate coefficient"). */

@@ -343,7 +343,7 @@ void nadir_env_default(nadir_env_t *env);
 /**
  * Prepare a propagator.
  *
- * Given:   sc   the spacecraft (checked with nadir_sc_check)
+ * Given:   sc   the spacecraft (checked with nadir_body_check)
  *          cfg  the configuration
  * Returned: p   the propagator (untouched on error)
  * Returns: NADIR_OK; NADIR_EINVAL (NULL, invalid cfg: gm not finite and
@@ -353,7 +353,7 @@ void nadir_env_default(nadir_env_t *env);
  *          NADIR_MAX_RADIUS_M (also the field's GM and radius with
  *          NADIR_GRAVITY_FIELD), |J_n| above NADIR_MAX_ZONAL_J, area, cd or cr
  *          above NADIR_MAX_AREA_M2, NADIR_MAX_CD, NADIR_MAX_CR; as
- *          nadir_sc_check); NADIR_ELIMIT (as nadir_sc_check).
+ *          nadir_body_check); NADIR_ELIMIT (as nadir_body_check).
  */
 nadir_status_t nadir_prop_init(nadir_prop_t *p, const nadir_sc_t *sc,
                                const nadir_prop_cfg_t *cfg);

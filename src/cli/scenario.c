@@ -658,7 +658,7 @@ static int load_gfc(const pctx_t *c, scn_t *s)
         close(fd);
         return fail(c, lg, K_GFILE, "out of memory");
     }
-    if (nadir_gfc_begin(ps, s->cfg.degree) != NADIR_OK) {   /* checked: 2..36 */
+    if (nadir_gravity_gfc_begin(ps, s->cfg.degree) != NADIR_OK) {   /* checked: 2..36 */
         rc = fail(c, c->line[K_GRAVITY], K_GRAVITY, "degree %d refused by the .gfc parser",
                   s->cfg.degree);
         close(fd);
@@ -674,7 +674,7 @@ static int load_gfc(const pctx_t *c, scn_t *s)
     /* bound: SCN_GFC_MAX_LINES (in_line stops there); the parser ignores
      * nothing after an error */
     while ((got = in_line(rd, &len)) == 1) {
-        if (nadir_gfc_line(ps, rd->buf, len) != NADIR_OK) {
+        if (nadir_gravity_gfc_line(ps, rd->buf, len) != NADIR_OK) {
             break;
         }
     }
@@ -685,7 +685,7 @@ static int load_gfc(const pctx_t *c, scn_t *s)
         rc = fail(c, lg, K_GFILE, "%s:%lu: %s", path, rd->err_line, rd->why);
     } else if (got < 0) {
         rc = fail(c, lg, K_GFILE, "'%s': %s", path, rd->why);
-    } else if (ps->error == NADIR_GFC_OK && nadir_gfc_finish(ps, model) == NADIR_OK) {
+    } else if (ps->error == NADIR_GFC_OK && nadir_gravity_gfc_finish(ps, model) == NADIR_OK) {
         s->cfg.field = *model;
     } else if (ps->error == NADIR_GFC_EDEGREE && !ps->in_data) {
         rc = fail(c, c->line[K_GRAVITY], K_GRAVITY,
@@ -970,7 +970,7 @@ static int check_sc(const pctx_t *c, scn_t *s, const double *wheel_torque,
     size_t n;
     part.n_wheels = 0;
     part.n_surfaces = 0;
-    if (nadir_sc_check(&part) != NADIR_OK) {
+    if (nadir_body_check(&part) != NADIR_OK) {
         return fail(c, c->line[K_INERTIA], K_INERTIA,
                     "not a symmetric positive definite inertia whose principal "
                     "moments meet the triangle inequality");
@@ -981,7 +981,7 @@ static int check_sc(const pctx_t *c, scn_t *s, const double *wheel_torque,
             return fail(c, c->wheel_line[n], K_WHEEL, "%s", why);
         }
         part.n_wheels = n + 1;
-        if (nadir_sc_check(&part) != NADIR_OK) {
+        if (nadir_body_check(&part) != NADIR_OK) {
             return fail(c, c->wheel_line[n], K_WHEEL,
                         "the wheels' spin inertia leaves the body with a "
                         "non-positive-definite inertia");

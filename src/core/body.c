@@ -126,7 +126,7 @@ static nadir_status_t check_surface(const nadir_surface_t *s)
     return NADIR_OK;
 }
 
-nadir_status_t nadir_sc_check(const nadir_sc_t *sc)
+nadir_status_t nadir_body_check(const nadir_sc_t *sc)
 {
     double ip[3][3];
     size_t n;
@@ -190,7 +190,7 @@ void nadir_body_gg_unchecked(double gm_m3_s2, const double r_body_m[3],
     nadir_vec3_scale(torque, 3.0 * gm_m3_s2 / (r * r * r), torque);
 }
 
-nadir_status_t nadir_torque_gravity_gradient(double gm_m3_s2,
+nadir_status_t nadir_body_torque_gravity_gradient(double gm_m3_s2,
                                              const double r_body_m[3],
                                              double inertia[3][3],
                                              double torque_body_N_m[3])
@@ -249,7 +249,7 @@ static int sc_counts_ok(const nadir_sc_t *sc)
            && sc->n_surfaces <= NADIR_MAX_SURFACES;
 }
 
-nadir_status_t nadir_torque_aero(const nadir_sc_t *sc, double density_kg_m3,
+nadir_status_t nadir_body_torque_aero(const nadir_sc_t *sc, double density_kg_m3,
                                  const double v_rel_body_m_s[3],
                                  double force_body_N[3],
                                  double torque_body_N_m[3])
@@ -301,7 +301,7 @@ void nadir_body_srp_unchecked(const nadir_sc_t *sc, double pressure_N_m2,
     }
 }
 
-nadir_status_t nadir_torque_srp(const nadir_sc_t *sc, double pressure_N_m2,
+nadir_status_t nadir_body_torque_srp(const nadir_sc_t *sc, double pressure_N_m2,
                                 const double sun_body[3],
                                 double force_body_N[3],
                                 double torque_body_N_m[3])
@@ -346,7 +346,7 @@ static nadir_status_t wheel_inputs_ok(const nadir_sc_t *sc, const double w[3],
     return NADIR_OK;
 }
 
-nadir_status_t nadir_sc_momentum(const nadir_sc_t *sc,
+nadir_status_t nadir_body_momentum(const nadir_sc_t *sc,
                                  const double w_body_rad_s[3],
                                  const double wheel_speed_rad_s[],
                                  double h_body_N_m_s[3])
@@ -383,7 +383,7 @@ nadir_status_t nadir_sc_momentum(const nadir_sc_t *sc,
     return NADIR_OK;
 }
 
-nadir_status_t nadir_sc_energy(const nadir_sc_t *sc,
+nadir_status_t nadir_body_energy(const nadir_sc_t *sc,
                                const double w_body_rad_s[3],
                                const double wheel_speed_rad_s[],
                                double *energy_J)

@@ -5,7 +5,7 @@
  * Format: F. Barthelmes, C. Foerste, "The ICGEM-format", GFZ Potsdam 2011
  * (static field part; keys and "gfc" records).  The coefficients are
  * gathered in the parser's own copy of a model and handed over only by a
- * successful nadir_gfc_finish, so a bad file never yields a partial model.
+ * successful nadir_gravity_gfc_finish, so a bad file never yields a partial model.
  */
 #include <math.h>
 #include <stddef.h>
@@ -274,7 +274,7 @@ static void bit_set(uint8_t *bits, int k)
     bits[k / 8] = (uint8_t)(bits[k / 8] | (1u << (k % 8)));
 }
 
-nadir_status_t nadir_gfc_begin(nadir_gfc_parser_t *parser, int degree)
+nadir_status_t nadir_gravity_gfc_begin(nadir_gfc_parser_t *parser, int degree)
 {
     size_t i;
     int k;
@@ -480,7 +480,7 @@ static nadir_status_t data_line(nadir_gfc_parser_t *p, const token_t *tok,
     return NADIR_OK;
 }
 
-nadir_status_t nadir_gfc_line(nadir_gfc_parser_t *parser, const char *line,
+nadir_status_t nadir_gravity_gfc_line(nadir_gfc_parser_t *parser, const char *line,
                               size_t len)
 {
     token_t tok[MAX_TOKENS];
@@ -525,7 +525,7 @@ nadir_status_t nadir_gfc_line(nadir_gfc_parser_t *parser, const char *line,
     return data_line(parser, tok, ntok);
 }
 
-nadir_status_t nadir_gfc_finish(nadir_gfc_parser_t *parser,
+nadir_status_t nadir_gravity_gfc_finish(nadir_gfc_parser_t *parser,
                                 nadir_gravity_model_t *model)
 {
     int n, m;
@@ -542,7 +542,7 @@ nadir_status_t nadir_gfc_finish(nadir_gfc_parser_t *parser,
     if (!parser->in_data) {
         return fail(parser, NADIR_GFC_ENOHEAD, NADIR_EINVAL, -1, -1);
     }
-    /* bound: want_degree <= NADIR_MAX_GRAVITY_DEGREE (nadir_gfc_begin) */
+    /* bound: want_degree <= NADIR_MAX_GRAVITY_DEGREE (nadir_gravity_gfc_begin) */
     for (n = 2; n <= parser->want_degree; n++) {
         for (m = 0; m <= n; m++) {
             if (!bit_get(parser->seen, NADIR_GRAVITY_INDEX(n, m))) {

@@ -173,7 +173,7 @@ nadir_status_t nadir_prop_init(nadir_prop_t *p, const nadir_sc_t *sc,
     if (st != NADIR_OK) {
         return st;
     }
-    st = nadir_sc_check(sc);
+    st = nadir_body_check(sc);
     if (st != NADIR_OK) {
         return st;
     }
@@ -404,8 +404,8 @@ static void att_rate(const nadir_prop_t *p, const double y[], double rm[3][3],
 }
 
 /* External torque on the body at time tau into the outer step, Body.
- * The surface sums are the torque-only forms of nadir_torque_aero and
- * nadir_torque_srp (nadir/body.h): with c_n = n_n . u for a unit direction
+ * The surface sums are the torque-only forms of nadir_body_torque_aero and
+ * nadir_body_torque_srp (nadir/body.h): with c_n = n_n . u for a unit direction
  * u, summed over the surfaces facing it,
  *   aero: tau = -1/2 rho |v|^2 (sum cd A c_n p_n) x v_hat,
  *   SRP:  tau = -P [(sum A (1 - rs) c_n p_n) x s

@@ -147,21 +147,21 @@ int fsw_frames_sync(const nadir_prop_t *p, const nadir_env_t *env,
     memcpy(inertia, p->sc.inertia_kg_m2, sizeof inertia);
     nadir_quat_to_body(ai->q_frame_body, pi->r_m, r_body);
     if ((p->cfg.torques & NADIR_TORQUE_GG) != 0) {
-        (void)nadir_torque_gravity_gradient(p->cfg.gm_m3_s2, r_body, inertia,
+        (void)nadir_body_torque_gravity_gradient(p->cfg.gm_m3_s2, r_body, inertia,
                                             tel->torque_gg_body_N_m);
     }
     if (env != NULL && p->sc.n_surfaces > 0) {
         double vb[3], sb[3];
         if ((p->cfg.torques & NADIR_TORQUE_AERO) != 0) {
             nadir_quat_to_body(ai->q_frame_body, env->v_rel_icrf_m_s, vb);
-            (void)nadir_torque_aero(&p->sc, env->density_kg_m3, vb, NULL,
+            (void)nadir_body_torque_aero(&p->sc, env->density_kg_m3, vb, NULL,
                                     tel->torque_aero_body_N_m);
         }
         vn = nadir_vec3_norm(env->sun_icrf);
         if ((p->cfg.torques & NADIR_TORQUE_SRP) != 0 && vn > 0.0) {
             nadir_quat_to_body(ai->q_frame_body, env->sun_icrf, sb);
             nadir_vec3_scale(sb, 1.0 / nadir_vec3_norm(sb), sb);
-            (void)nadir_torque_srp(&p->sc,
+            (void)nadir_body_torque_srp(&p->sc,
                                    env->solar_flux_W_m2 / NADIR_C_M_S * env->sun_fraction,
                                    sb, NULL, tel->torque_srp_body_N_m);
         }

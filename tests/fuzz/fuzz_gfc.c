@@ -1,6 +1,6 @@
 /*
  * fuzz_gfc.c - libFuzzer target: the ICGEM gravity-field parser of the core
- * (nadir_gfc_begin / nadir_gfc_line / nadir_gfc_finish, nadir/gravity.h).
+ * (nadir_gravity_gfc_begin / nadir_gravity_gfc_line / nadir_gravity_gfc_finish, nadir/gravity.h).
  *
  * The first byte chooses the degree asked for (0..NADIR_MAX_GRAVITY_DEGREE
  * + 3, so that out-of-range requests are tried too); the rest is split into
@@ -26,7 +26,7 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
         return 0;
     }
     degree = (int)(data[0] % (NADIR_MAX_GRAVITY_DEGREE + 4)) - 1;
-    if (nadir_gfc_begin(&ps, degree) != NADIR_OK) {
+    if (nadir_gravity_gfc_begin(&ps, degree) != NADIR_OK) {
         return 0;
     }
     while (i < size) {
@@ -37,9 +37,9 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
         if (i < size) {
             i++;    /* the line keeps its '\n', as fgets gives it */
         }
-        (void)nadir_gfc_line(&ps, (const char *)data + start, i - start);
+        (void)nadir_gravity_gfc_line(&ps, (const char *)data + start, i - start);
     }
-    if (nadir_gfc_finish(&ps, &model) == NADIR_OK) {
+    if (nadir_gravity_gfc_finish(&ps, &model) == NADIR_OK) {
         double r[3] = {7000e3, 1000e3, 500e3}, a[3], u;
         if (nadir_gravity_check_model(&model) != NADIR_OK) {
             abort();
