@@ -274,8 +274,8 @@ typedef struct {
  * The orbit integrator's working memory, part of the propagator (why:
  * nadir/prop.h, "Memory").  `memory` and `field` are what the next step
  * continues from; `saved`, `saved_field` and `saved_parts` are the scratch
- * of the step in progress: both as they were before it, when it changes
- * them, put back when the step is refused.
+ * of the step in progress: each of the two as it was before the step, when
+ * the step changes it, put back when the step is refused.
  */
 typedef struct {
     nadir_orbit_memory_t memory;        /**< history, nodes, caches */
@@ -284,7 +284,7 @@ typedef struct {
                                              FIELD or FORCES) */
     nadir_orbit_memory_t saved;         /**< memory before the step (scratch) */
     nadir_gravity_work_t saved_field;   /**< field before the step (scratch) */
-    uint32_t saved_parts;               /**< 1: the step saved them (scratch) */
+    uint32_t saved_parts;               /**< which of them the step saved (scratch) */
 } nadir_orbit_work_t;
 
 /**
@@ -434,9 +434,10 @@ nadir_status_t nadir_state_init(nadir_state_t *s, const nadir_prop_t *p,
  *          (NADIR_ERESULT): the integrator saves what the step changes of
  *          its memory before it changes it and puts it back on a refusal.
  *          A step without an integrator step (most steps at 10 Hz) saves
- *          nothing; one with an integrator step or a restart saves the
- *          memory and the field's working memory (3.5 kB), about 3 % of
- *          such a step (docs/performance.md).
+ *          nothing; one with an integrator step saves the memory (1.6 kB),
+ *          and the field's working memory (1.9 kB) too when it evaluates
+ *          a node's forces itself (a restart, or calls of an integrator
+ *          step or more), about 2 % of such a step (docs/performance.md).
  * Notes:   the body rate is read from att[ICRF].w_rad_s (ICRF axes).
  */
 nadir_status_t nadir_prop_step(nadir_prop_t *p, nadir_state_t *s,

@@ -530,7 +530,7 @@ static int opening(nadir_orbit_ctx_t *c, const nadir_prop_t *p, nadir_orbit_work
     *st = NADIR_OK;
     if (free_flight(p)) {
         if (w->memory.valid) {
-            nadir_orbit_save(w);
+            nadir_orbit_save(w, 0);
             w->memory.valid = 0;
         }
         return 1;
@@ -549,7 +549,12 @@ static int opening(nadir_orbit_ctx_t *c, const nadir_prop_t *p, nadir_orbit_work
         }
     }
     if (need == NULL || *need != 0) {
-        nadir_orbit_save(w);
+        /* the field's working memory changes only when the call evaluates
+         * a node's forces: a restart, more than one integrator step, or
+         * one whose node is not evaluated yet (not the usual node of a
+         * 10 Hz loop, evaluated ahead by the calls before it) */
+        nadir_orbit_save(w, need == NULL || *need != 1
+                                || w->memory.next_phase != NADIR_ORBIT_NEXT_DONE);
     }
     nadir_orbit_setup(c, p, w, t0);
     *st = c->err;
@@ -687,19 +692,24 @@ nadir_status_t nadir_orbit_start(const nadir_prop_t *p, nadir_orbit_work_t *w,
     return NADIR_OK;
 }
 
-void nadir_orbit_save(nadir_orbit_work_t *w)
+void nadir_orbit_save(nadir_orbit_work_t *w, int field)
 {
-    if (w->saved_parts == 0u) {
+    if ((w->saved_parts & NADIR_ORBIT_SAVED_MEMORY) == 0u) {
         w->saved = w->memory;
+        w->saved_parts |= NADIR_ORBIT_SAVED_MEMORY;
+    }
+    if (field && (w->saved_parts & NADIR_ORBIT_SAVED_FIELD) == 0u) {
         w->saved_field = w->field;
-        w->saved_parts = 1u;
+        w->saved_parts |= NADIR_ORBIT_SAVED_FIELD;
     }
 }
 
 void nadir_orbit_rollback(nadir_orbit_work_t *w)
 {
-    if (w->saved_parts != 0u) {
+    if ((w->saved_parts & NADIR_ORBIT_SAVED_MEMORY) != 0u) {
         w->memory = w->saved;
+    }
+    if ((w->saved_parts & NADIR_ORBIT_SAVED_FIELD) != 0u) {
         w->field = w->saved_field;
     }
     w->saved_parts = 0u;

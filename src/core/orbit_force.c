@@ -150,7 +150,7 @@ void nadir_orbit_setup(nadir_orbit_ctx_t *c, const nadir_prop_t *p, nadir_orbit_
     c->gw = (w != NULL) ? &w->field : NULL;
     c->t0 = t0;
     if (m != NULL && m->force_sig != p->force_sig) {
-        nadir_orbit_save(w);
+        nadir_orbit_save(w, 0);
         /* another force model (or Earth orientation): nothing kept holds */
         m->valid = 0;
         m->q_valid = 0;
@@ -270,7 +270,7 @@ nadir_status_t nadir_orbit_env(const nadir_prop_t *p, nadir_orbit_work_t *w,
                                           : 0.0;
         return NADIR_OK;
     }
-    nadir_orbit_save(w);          /* the caches may move */
+    nadir_orbit_save(w, 0);       /* the caches may move */
     nadir_orbit_setup(&c, p, w, t);
     c.need_itrs = 1;
     c.need_sun = 1;

@@ -67,16 +67,19 @@ void nadir_orbit_setup(nadir_orbit_ctx_t *c, const nadir_prop_t *p, nadir_orbit_
 /*
  * A step of the propagator is a transaction on the integrator's memory:
  * nadir_orbit_begin before it, nadir_orbit_save before anything of w is
- * changed (the first call of a step copies what the step may change;
- * the others do nothing), nadir_orbit_rollback when the step is refused
- * (w as it was before nadir_orbit_begin).  A step that changes nothing of
- * w (most calls at 10 Hz: no integrator step) copies nothing.
+ * changed (the memory, and the field's working memory when `field` says
+ * the step will change it; each at most once per step),
+ * nadir_orbit_rollback when the step is refused (w as it was before
+ * nadir_orbit_begin).  A step that changes nothing of w (most calls at
+ * 10 Hz: no integrator step) copies nothing.
  */
+#define NADIR_ORBIT_SAVED_MEMORY UINT32_C(0x1)
+#define NADIR_ORBIT_SAVED_FIELD  UINT32_C(0x2)
 static inline void nadir_orbit_begin(nadir_orbit_work_t *w)
 {
     w->saved_parts = 0u;
 }
-void nadir_orbit_save(nadir_orbit_work_t *w);
+void nadir_orbit_save(nadir_orbit_work_t *w, int field);
 void nadir_orbit_rollback(nadir_orbit_work_t *w);
 
 /** Environment at t0 + off: from the caches when c->m is set, else at the
