@@ -610,7 +610,8 @@ static void test_init_structs(void)
                     nadir_state_t s;
                     t.ok++;
                     /* a spacecraft accepted must propagate inside the envelope */
-                    if (!all_finite(p.inertia_reduced_inv_per_kg_m2[0], 9) || !all_finite(p.wheel_inv_inertia_per_kg_m2, 4)) {
+                    if (!all_finite(p.inertia_reduced_inv_per_kg_m2[0], 9)
+                        || !all_finite(p.wheel_inv_inertia_per_kg_m2, 4)) {
                         t.bad++;
                         printf("FAIL prop_init accepted field %zu = %g: non-finite p\n", i, v);
                     } else if (nadir_state_init(&s, &p, epoch(), R0, V0, Q0, W0, WS0)

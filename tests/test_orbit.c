@@ -332,7 +332,8 @@ static void test_cache_prefetch(void)
             double j1, j2, qd[3][3], sun[6], moon[6];
             refreshes++;
             prepared += p.work.memory.pre_k == p.work.memory.q_k + 1 && p.work.memory.pre_part > 0;
-            g.tt_ns = (p.work.memory.q_k + 1) * (int64_t)NADIR_ORBIT_CACHE_GRID_S * INT64_C(1000000000);
+            g.tt_ns = (p.work.memory.q_k + 1) * (int64_t)NADIR_ORBIT_CACHE_GRID_S
+                      * INT64_C(1000000000);
             nadir_time_tt_jd(g, &j1, &j2);
             CHECK_EQ_INT(nadir_earth_icrf_to_cirs(j1, j2, 0.0, 0.0, qd), NADIR_OK);
             CHECK_EQ_INT(nadir_ephem_sun_moon(j1, j2, sun, sun + 3, moon, moon + 3), NADIR_OK);

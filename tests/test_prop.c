@@ -689,6 +689,59 @@ static void test_long_run_epoch(void)
     CHECK(s.t.tt_ns - epoch().tt_ns == INT64_C(10000000000000));
 }
 
+/* nadir_prop_set_torques: unknown bits refused with the propagator
+ * unchanged; toggling the environment-driven torques every step (as
+ * nadir-fsw does while its environment is missing) keeps the orbit's
+ * history: the orbit, bit for bit, that of a run that never toggles, with
+ * no restart of the integrator. */
+static void test_set_torques(void)
+{
+    static nadir_prop_t p, q, p0;
+    nadir_sc_t sc = sc_diag(4.0, 5.0, 3.0);
+    nadir_prop_cfg_t cfg;
+    nadir_state_t s, t;
+    double q0[4] = {0.0, 0.0, 0.0, 1.0}, w0[3] = {0.001, 0.0, 0.0};
+    long k, same = 0, starts = 0;
+    sc.n_surfaces = 1;
+    sc.surfaces[0].area_m2 = 0.5;
+    sc.surfaces[0].normal_body[0] = 1.0;
+    sc.surfaces[0].cp_body_m[1] = 0.1;
+    sc.surfaces[0].cd = 2.2;
+    sc.surfaces[0].rho_spec = 0.1;
+    sc.surfaces[0].rho_diff = 0.2;
+    nadir_prop_cfg_default(&cfg);
+    cfg.gravity = NADIR_GRAVITY_J2;
+    cfg.torques = NADIR_TORQUE_ALL;
+    CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
+    p0 = p;
+    CHECK_EQ_INT(nadir_prop_set_torques(NULL, 0), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_set_torques(&p, NADIR_TORQUE_ALL + 1), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_set_torques(&p, UINT32_MAX), NADIR_EINVAL);
+    CHECK(memcmp(&p, &p0, sizeof p) == 0);
+    q = p;
+    CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), R_LEO, V_LEO, q0, w0, NULL), NADIR_OK);
+    t = s;
+    for (k = 0; k < 3000; k++) {
+        uint32_t m = (k % 2 == 0) ? NADIR_TORQUE_ALL
+                                  : (NADIR_TORQUE_ALL & ~(NADIR_TORQUE_AERO | NADIR_TORQUE_SRP));
+        CHECK_EQ_INT(nadir_prop_set_torques(&q, m), NADIR_OK);
+        if (nadir_prop_step(&p, &s, NULL, NULL, 0.1) < 0
+            || nadir_prop_step(&q, &t, NULL, NULL, 0.1) < 0) {
+            CHECK(0);
+            return;
+        }
+        starts += (t.flags & NADIR_FLAG_ORBIT_START) != 0;
+        same += memcmp(s.pos[NADIR_FRAME_ICRF].r_m, t.pos[NADIR_FRAME_ICRF].r_m,
+                       sizeof s.pos[NADIR_FRAME_ICRF].r_m) == 0
+                && memcmp(s.pos[NADIR_FRAME_ICRF].v_m_s, t.pos[NADIR_FRAME_ICRF].v_m_s,
+                          sizeof s.pos[NADIR_FRAME_ICRF].v_m_s) == 0;
+    }
+    printf("torques toggled every step for 300 s: orbit equal to the untoggled run, bit for"
+           " bit, at %ld of 3000 steps; %ld integrator start(s)\n", same, starts);
+    CHECK(same == 3000);
+    CHECK(starts == 1);
+}
+
 int main(void)
 {
     test_axisymmetric_closed_form();
@@ -702,5 +755,6 @@ int main(void)
     test_errors();
     test_long_run_epoch();
     test_state_init_aliasing();
+    test_set_torques();
     return HARNESS_DONE();
 }

@@ -116,7 +116,8 @@ static void central(const nadir_prop_t *p, const double r[3], double a[3])
  * and keep e (evaluated at the node, or at its predicted point, which is
  * ~1e-6 m away) in slot 1, with the density at r when the attitude's
  * aerodynamic torque needs one and the forces did not compute it. */
-static void keep_node_env(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m, nadir_orbit_force_env_t *e, const double r[3])
+static void keep_node_env(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m, nadir_orbit_force_env_t *e,
+                          const double r[3])
 {
     uint32_t bits = (c->need_sun && c->need_itrs) ? NADIR_ORBIT_ENV_SUN : 0u;
     m->env_valid[0] = m->env_valid[1];
@@ -140,7 +141,8 @@ static void keep_node_env(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m, nadir_o
 
 /* The start node's acceleration and environment (a frame of its own, off
  * the start-up's deepest path). */
-NADIR_NOINLINE static void start_node(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m, const double r0[3],
+NADIR_NOINLINE static void start_node(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m,
+                                      const double r0[3],
                                       const double v0[3])
 {
     nadir_orbit_force_env_t e;
@@ -156,7 +158,8 @@ NADIR_NOINLINE static void start_node(nadir_orbit_ctx_t *c, nadir_orbit_memory_t
  * by integrating backwards, then the sums from the corrector formulas at
  * the start point:
  *   s1_0 = v_0 / h - sum wv f,   S2_0 = r_0 / h^2 - sum wp f + s1_0. */
-NADIR_NOINLINE static void gj_start(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m, const double r0[3],
+NADIR_NOINLINE static void gj_start(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m,
+                                    const double r0[3],
                                     const double v0[3], int64_t h_ns, double wmax)
 {
     double y[6], sub, h = (double)h_ns / (double)NADIR_ORBIT_NS_PER_S;
@@ -241,7 +244,8 @@ static void pend_enter(nadir_orbit_ctx_t *c, const nadir_orbit_memory_t *m, nadi
     c->flags = m->next_flags;
 }
 
-static void pend_leave(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m, nadir_status_t err, uint32_t flags)
+static void pend_leave(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m, nadir_status_t err,
+                       uint32_t flags)
 {
     m->next_err = (int32_t)c->err;
     m->next_flags = c->flags;
@@ -491,7 +495,8 @@ static int64_t nodes_to(const nadir_orbit_memory_t *m, int64_t t_ns)
 /* Start the history at (c->t0, r0, v0) on a grid planned for calls of
  * span_ns (NADIR_FLAG_ORBIT_START, and NADIR_FLAG_SUBSTEP_CAP if the plan
  * was capped). */
-static inline nadir_status_t restart(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m, const double r0[3],
+static inline nadir_status_t restart(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m,
+                                     const double r0[3],
                                      const double v0[3], int64_t span_ns)
 {
     double wmax = max_rate(c->p->gm_central_m3_s2, r0, v0);

@@ -32,7 +32,8 @@ static void third_body(double gm, const double s[3], const double r[3],
 /* Harris-Priester density at ri (ITRS) with the Sun of e: NADIR_OK, or
  * the density table's flux clamp raised as a flag (not an error), or the
  * model's error for the caller to weigh. */
-nadir_status_t nadir_orbit_density_at(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e, const double ri[3], double *rho)
+nadir_status_t nadir_orbit_density_at(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e,
+                                      const double ri[3], double *rho)
 {
     double si[3];
     nadir_status_t st;
@@ -48,7 +49,8 @@ nadir_status_t nadir_orbit_density_at(nadir_orbit_ctx_t *c, nadir_orbit_force_en
 /* The gravity part of the acceleration (ICRF) at r (ri: ITRS).  The field
  * runs on c->gw: the integrator's working memory in the propagator (no large
  * frame on the step's path), or nadir_orbit_accel's own. */
-nadir_status_t nadir_orbit_accel_gravity(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e, const double r[3],
+nadir_status_t nadir_orbit_accel_gravity(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e,
+                                         const double r[3],
                                     const double ri[3], double a[3])
 {
     const nadir_prop_cfg_t *cfg = &c->p->cfg;
@@ -92,7 +94,8 @@ nadir_status_t nadir_orbit_accel_gravity(nadir_orbit_ctx_t *c, nadir_orbit_force
 
 /* The rest of the acceleration at (r, v): drag, radiation pressure, third
  * bodies, added to a. */
-void nadir_orbit_accel_rest(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e, const double r[3], const double v[3],
+void nadir_orbit_accel_rest(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e, const double r[3],
+                            const double v[3],
                        const double ri[3], double a[3])
 {
     const nadir_prop_cfg_t *cfg = &c->p->cfg;

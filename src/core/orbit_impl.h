@@ -90,18 +90,22 @@ void nadir_orbit_env_at(nadir_orbit_ctx_t *c, double off, nadir_orbit_force_env_
 void nadir_orbit_pre_advance(nadir_orbit_ctx_t *c, nadir_orbit_memory_t *m);
 
 /** Harris-Priester density at ri (ITRS) with the Sun of e. */
-nadir_status_t nadir_orbit_density_at(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e, const double ri[3], double *rho);
+nadir_status_t nadir_orbit_density_at(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e,
+                                      const double ri[3], double *rho);
 
 /** The gravity part of the acceleration (ICRF) at r (ri: ITRS). */
-nadir_status_t nadir_orbit_accel_gravity(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e, const double r[3],
+nadir_status_t nadir_orbit_accel_gravity(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e,
+                                         const double r[3],
                                          const double ri[3], double a[3]);
 
 /** Drag, radiation pressure and third bodies at (r, v), added to a. */
-void nadir_orbit_accel_rest(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e, const double r[3], const double v[3],
+void nadir_orbit_accel_rest(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e, const double r[3],
+                            const double v[3],
                             const double ri[3], double a[3]);
 
 /** The whole acceleration at (r, v) in the environment e. */
-void nadir_orbit_accel_env(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e, const double r[3], const double v[3],
+void nadir_orbit_accel_env(nadir_orbit_ctx_t *c, nadir_orbit_force_env_t *e, const double r[3],
+                           const double v[3],
                            double a[3]);
 
 /** The whole acceleration at (t0 + off, r, v). */

@@ -200,12 +200,15 @@ nadir_status_t nadir_prop_init(nadir_prop_t *p, const nadir_sc_t *sc,
                           ? cfg->field.gm_m3_s2 : cfg->gm_m3_s2;
     p->force_sig = nadir_orbit_force_sig(cfg);
     for (n = 0; n < NADIR_MAX_WHEELS; n++) {
-        p->wheel_inv_inertia_per_kg_m2[n] = (n < sc->n_wheels) ? 1.0 / sc->wheels[n].inertia_kg_m2 : 0.0;
+        p->wheel_inv_inertia_per_kg_m2[n] =
+            (n < sc->n_wheels) ? 1.0 / sc->wheels[n].inertia_kg_m2 : 0.0;
     }
     for (n = 0; n < NADIR_MAX_SURFACES; n++) {
         double *k = p->surface_coef_m2[n];
         k[0] = k[1] = k[2] = k[3] = 0.0;
-        p->surface_cp_cross_normal_m[n][0] = p->surface_cp_cross_normal_m[n][1] = p->surface_cp_cross_normal_m[n][2] = 0.0;
+        p->surface_cp_cross_normal_m[n][0] = 0.0;
+        p->surface_cp_cross_normal_m[n][1] = 0.0;
+        p->surface_cp_cross_normal_m[n][2] = 0.0;
         if (n < sc->n_surfaces) {
             const nadir_surface_t *f = &sc->surfaces[n];
             k[0] = f->cd * f->area_m2;
@@ -457,7 +460,8 @@ static void ext_torque(const ctx_t *c, double tau, double rm[3][3],
                 double cs = nadir_vec3_dot(f->normal_body, sb);
                 if (cs > 0.0) {
                     nadir_vec3_axpy(as, k[1] * cs, f->cp_body_m, as);
-                    nadir_vec3_axpy(an, cs * (k[2] * cs + k[3]), p->surface_cp_cross_normal_m[n], an);
+                    nadir_vec3_axpy(an, cs * (k[2] * cs + k[3]), p->surface_cp_cross_normal_m[n],
+                                    an);
                 }
             }
             nadir_vec3_cross(as, sb, t);
