@@ -9,6 +9,7 @@
 #include "nadir/ephem.h"
 #include "nadir/vecmath.h"
 
+#include "fixtures.h"
 #include "harness.h"
 
 #include <math.h>
@@ -35,13 +36,6 @@
 #define MOON_EXTRAP_M 5.7
 #define SUN_EXTRAP_M 11.2
 
-static double dist3(const double a[3], const double b[3])
-{
-    double d[3];
-    nadir_vec3_axpy(a, -1.0, b, d);
-    return nadir_vec3_norm(d);
-}
-
 static void fill3(double v[3])
 {
     v[0] = SENTINEL;
@@ -63,10 +57,10 @@ static void test_accuracy(void)
         double rs[3], vs[3], rm[3], vm[3];
         nadir_status_t st = nadir_ephem_sun_moon(ref[0], ref[1], rs, vs, rm, vm);
         CHECK_EQ_INT(st, NADIR_OK);
-        max_sun = fmax(max_sun, dist3(rs, ref + 2));
-        max_vs = fmax(max_vs, dist3(vs, ref + 5));
-        max_moon = fmax(max_moon, dist3(rm, ref + 8));
-        max_vm = fmax(max_vm, dist3(vm, ref + 11));
+        max_sun = fmax(max_sun, fx_dist3(rs, ref + 2));
+        max_vs = fmax(max_vs, fx_dist3(vs, ref + 5));
+        max_moon = fmax(max_moon, fx_dist3(rm, ref + 8));
+        max_vm = fmax(max_vm, fx_dist3(vm, ref + 11));
     }
     printf("ephem vs DE421 (%d epochs 2000-2035): Sun %.1f km %.4f m/s, "
            "Moon %.2f km %.4f m/s\n", EPH_NREF, max_sun / 1e3, max_vs,
@@ -99,18 +93,18 @@ static void test_consistency(void)
     }
     /* velocity outputs are optional */
     CHECK_EQ_INT(nadir_ephem_moon(ref[0], ref[1], r2, NULL), NADIR_OK);
-    CHECK(dist3(r2, rm) == 0.0);
+    CHECK(fx_dist3(r2, rm) == 0.0);
     CHECK_EQ_INT(nadir_ephem_sun(ref[0], ref[1], r2, NULL), NADIR_OK);
-    CHECK(dist3(r2, rs) == 0.0);
+    CHECK(fx_dist3(r2, rs) == 0.0);
     CHECK_EQ_INT(nadir_ephem_sun_moon(ref[0], ref[1], r2, NULL, r1, NULL),
                  NADIR_OK);
-    CHECK(dist3(r2, rs) == 0.0 && dist3(r1, rm) == 0.0);
+    CHECK(fx_dist3(r2, rs) == 0.0 && fx_dist3(r1, rm) == 0.0);
 
     /* the split of the Julian Date does not matter (beyond rounding) */
     CHECK_EQ_INT(nadir_ephem_sun_moon(ref[0] + ref[1], 0.0, r1, NULL, r2, NULL),
                  NADIR_OK);
-    CHECK_NEAR(dist3(r1, rs), 0.0, 1e-3 * 30.0e3);  /* < 1 us of motion */
-    CHECK_NEAR(dist3(r2, rm), 0.0, 1e-3 * 1.1e3);
+    CHECK_NEAR(fx_dist3(r1, rs), 0.0, 1e-3 * 30.0e3);  /* < 1 us of motion */
+    CHECK_NEAR(fx_dist3(r2, rm), 0.0, 1e-3 * 1.1e3);
 
     /* the returned velocity is the derivative of the position */
     CHECK_EQ_INT(nadir_ephem_sun_moon(ref[0], ref[1] + h_day, a, NULL, b, NULL),
@@ -119,11 +113,11 @@ static void test_consistency(void)
                  NADIR_OK);
     nadir_vec3_axpy(a, -1.0, va, fd);
     nadir_vec3_scale(fd, 1.0 / 20.0, fd);
-    CHECK_NEAR(dist3(fd, vs), 0.0, 1e-4);
+    CHECK_NEAR(fx_dist3(fd, vs), 0.0, 1e-4);
     nadir_vec3_axpy(b, -1.0, vb, fd);
     nadir_vec3_scale(fd, 1.0 / 20.0, fd);
     /* the turn of the ecliptic left out of the lunar velocity: < 1e-4 m/s */
-    CHECK_NEAR(dist3(fd, vm), 0.0, 1e-4);
+    CHECK_NEAR(fx_dist3(fd, vm), 0.0, 1e-4);
 }
 
 static void test_hold_extrapolate(void)
@@ -137,12 +131,12 @@ static void test_hold_extrapolate(void)
                      NADIR_OK);
         CHECK_EQ_INT(nadir_ephem_sun_moon(ref[0], ref[1] + HOLD_S / 86400.0,
                                           rs2, NULL, rm2, NULL), NADIR_OK);
-        hold_s = fmax(hold_s, dist3(rs, rs2));
-        hold_m = fmax(hold_m, dist3(rm, rm2));
+        hold_s = fmax(hold_s, fx_dist3(rs, rs2));
+        hold_m = fmax(hold_m, fx_dist3(rm, rm2));
         nadir_vec3_axpy(rs, HOLD_S, vs, p);
-        ext_s = fmax(ext_s, dist3(p, rs2));
+        ext_s = fmax(ext_s, fx_dist3(p, rs2));
         nadir_vec3_axpy(rm, HOLD_S, vm, p);
-        ext_m = fmax(ext_m, dist3(p, rm2));
+        ext_m = fmax(ext_m, fx_dist3(p, rm2));
     }
     printf("ephem 60 s: held Sun %.1f km Moon %.2f km; extrapolated Sun %.2f m "
            "Moon %.2f m\n", hold_s / 1e3, hold_m / 1e3, ext_s, ext_m);

@@ -7,6 +7,7 @@
  */
 #include <string.h>
 
+#include "fixtures.h"
 #include "harness.h"
 #include "nadir/nadir.h"
 #include "nadir/frames.h"
@@ -50,9 +51,7 @@ static nadir_state_t make_state(nadir_time_t t)
 
 static nadir_time_t epoch(void)
 {
-    nadir_time_t t;
-    (void)nadir_time_from_utc(60676, 3600.0 * 7.3, &t, NULL);
-    return t;
+    return fx_utc(60676, 3600.0 * 7.3);
 }
 
 static double vdiff(const double *a, const double *b, int n)

@@ -4,6 +4,7 @@
 #include "nadir/geo.h"
 #include "nadir/vecmath.h"
 
+#include "fixtures.h"
 #include "harness.h"
 
 #include "data/geo/geo_ref.h"
@@ -13,13 +14,6 @@
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
-
-static double dist3(const double a[3], const double b[3])
-{
-    double d[3];
-    nadir_vec3_axpy(a, -1.0, b, d);
-    return nadir_vec3_norm(d);
-}
 
 /* max |M M^T - I| */
 static double orth_err(double m[3][3])
@@ -92,7 +86,7 @@ static void test_reference(void)
             continue;
         }
         rn = nadir_vec3_norm(&g[3]);
-        er = dist3(r, &g[3]);
+        er = fx_dist3(r, &g[3]);
         /* Forward: a few ulp of |r|. */
         if (er > 8e-16 * rn) {
             ok_fwd = 0;
@@ -158,7 +152,7 @@ static void test_round_trip(void)
                     ok = 0;
                     continue;
                 }
-                d = dist3(r, r2);
+                d = fx_dist3(r, r2);
                 if (d > emax) emax = d;
                 if (fabs(la - lat) > elat) elat = fabs(la - lat);
                 if (fabs(h - hs[k]) > eh) eh = fabs(h - hs[k]);

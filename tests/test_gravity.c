@@ -12,6 +12,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fixtures.h"
 #include "harness.h"
 #include "nadir/gravity.h"
 
@@ -24,20 +25,6 @@
 static nadir_gravity_model_t g_model;   /* large: kept off the stack */
 static nadir_gravity_model_t g_model2;
 static nadir_gfc_parser_t g_parser;
-
-static double norm3(const double v[3])
-{
-    return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-}
-
-static double dist3(const double a[3], const double b[3])
-{
-    double d[3];
-    d[0] = a[0] - b[0];
-    d[1] = a[1] - b[1];
-    d[2] = a[2] - b[2];
-    return norm3(d);
-}
 
 static void fill_sentinel(double a[3], double *u)
 {
@@ -80,8 +67,8 @@ static void test_point_mass(void)
     for (i = 0; i < REF_NPOINTS; i++) {
         CHECK_EQ_INT(nadir_gravity_accel_point_mass(3.986004415e14, ref_r[i],
                                                     a, &u), NADIR_OK);
-        CHECK(dist3(a, ref_central[i]) <= 4.0 * DBL_EPSILON *
-                                              norm3(ref_central[i]));
+        CHECK(fx_dist3(a, ref_central[i]) <= 4.0 * DBL_EPSILON *
+                                              fx_norm3(ref_central[i]));
     }
 
     /* Aliasing a = r. */
@@ -161,27 +148,27 @@ static void test_zonal(void)
                                                &ub), NADIR_OK);
         CHECK_EQ_INT(nadir_gravity_accel_field(&g_model, 6, 0, ref_r[i], c,
                                                &uc), NADIR_OK);
-        if (dist3(a, b) / norm3(b) > worst_field) {
-            worst_field = dist3(a, b) / norm3(b);
+        if (fx_dist3(a, b) / fx_norm3(b) > worst_field) {
+            worst_field = fx_dist3(a, b) / fx_norm3(b);
         }
-        CHECK(dist3(a, b) <= 4.0 * DBL_EPSILON * norm3(b));
-        CHECK(dist3(b, c) <= 4.0 * DBL_EPSILON * norm3(b));
+        CHECK(fx_dist3(a, b) <= 4.0 * DBL_EPSILON * fx_norm3(b));
+        CHECK(fx_dist3(b, c) <= 4.0 * DBL_EPSILON * fx_norm3(b));
         CHECK_REL(u, ub, 4.0 * DBL_EPSILON);
         CHECK_REL(uc, ub, 4.0 * DBL_EPSILON);
         /* And against the 50-digit reference (case 4: degree 6, order 0). */
         {
-            double ref_pert[3], e = dist3(a, ref_a[4][i]);
+            double ref_pert[3], e = fx_dist3(a, ref_a[4][i]);
             ref_pert[0] = ref_a[4][i][0] - ref_central[i][0];
             ref_pert[1] = ref_a[4][i][1] - ref_central[i][1];
             ref_pert[2] = ref_a[4][i][2] - ref_central[i][2];
-            if (e / norm3(ref_a[4][i]) > worst_ref) {
-                worst_ref = e / norm3(ref_a[4][i]);
+            if (e / fx_norm3(ref_a[4][i]) > worst_ref) {
+                worst_ref = e / fx_norm3(ref_a[4][i]);
             }
-            if (norm3(ref_r[i]) < 2.0 * re &&
-                e / norm3(ref_pert) > worst_ref_pert) {
-                worst_ref_pert = e / norm3(ref_pert);
+            if (fx_norm3(ref_r[i]) < 2.0 * re &&
+                e / fx_norm3(ref_pert) > worst_ref_pert) {
+                worst_ref_pert = e / fx_norm3(ref_pert);
             }
-            CHECK(e <= 1e-15 * norm3(ref_a[4][i]));
+            CHECK(e <= 1e-15 * fx_norm3(ref_a[4][i]));
             CHECK_REL(u, ref_u[4][i], 1e-15);
         }
     }
@@ -196,7 +183,7 @@ static void test_zonal(void)
                      NADIR_OK);
         CHECK_EQ_INT(nadir_gravity_accel_field(&g_model, d, 0, r, b, &ub),
                      NADIR_OK);
-        CHECK(dist3(a, b) <= 4.0 * DBL_EPSILON * norm3(b));
+        CHECK(fx_dist3(a, b) <= 4.0 * DBL_EPSILON * fx_norm3(b));
         CHECK_REL(u, ub, 4.0 * DBL_EPSILON);
     }
     CHECK_EQ_INT(nadir_gravity_accel_zonal(gm, re, NULL, 1, r, a, NULL),
@@ -212,9 +199,9 @@ static void test_zonal(void)
                      NADIR_OK);
         CHECK_EQ_INT(nadir_gravity_accel_zonal(gm, re, j, 6, r2, a2, NULL),
                      NADIR_OK);
-        CHECK_NEAR(a2[0], -a1[1], 4.0 * DBL_EPSILON * norm3(a1));
-        CHECK_NEAR(a2[1], a1[0], 4.0 * DBL_EPSILON * norm3(a1));
-        CHECK_NEAR(a2[2], a1[2], 4.0 * DBL_EPSILON * norm3(a1));
+        CHECK_NEAR(a2[0], -a1[1], 4.0 * DBL_EPSILON * fx_norm3(a1));
+        CHECK_NEAR(a2[1], a1[0], 4.0 * DBL_EPSILON * fx_norm3(a1));
+        CHECK_NEAR(a2[2], a1[2], 4.0 * DBL_EPSILON * fx_norm3(a1));
     }
 
     /* Aliasing a = r. */
@@ -277,20 +264,20 @@ static void test_field_reference(void)
             pert[0] = ref_a[ci][i][0] - ref_central[i][0];
             pert[1] = ref_a[ci][i][1] - ref_central[i][1];
             pert[2] = ref_a[ci][i][2] - ref_central[i][2];
-            e = dist3(a, ref_a[ci][i]);
+            e = fx_dist3(a, ref_a[ci][i]);
             /* The target: 1e-12 of |a|.  (Measured: a few 1e-16.) */
-            CHECK(e <= 1e-12 * norm3(ref_a[ci][i]));
+            CHECK(e <= 1e-12 * fx_norm3(ref_a[ci][i]));
             /* Tighter, to catch a regression long before the target. */
-            CHECK(e <= 1e-15 * norm3(ref_a[ci][i]));
+            CHECK(e <= 1e-15 * fx_norm3(ref_a[ci][i]));
             CHECK_REL(u, ref_u[ci][i], 1e-15);
-            if (e / norm3(ref_a[ci][i]) > worst) {
-                worst = e / norm3(ref_a[ci][i]);
+            if (e / fx_norm3(ref_a[ci][i]) > worst) {
+                worst = e / fx_norm3(ref_a[ci][i]);
             }
             /* Relative to the non-central part, where it is not tiny
              * (within 2 R; far out it falls below the rounding of |a|). */
-            if (norm3(ref_r[i]) < 2.0 * 6378136.3 &&
-                e / norm3(pert) > worst_pert) {
-                worst_pert = e / norm3(pert);
+            if (fx_norm3(ref_r[i]) < 2.0 * 6378136.3 &&
+                e / fx_norm3(pert) > worst_pert) {
+                worst_pert = e / fx_norm3(pert);
             }
             if (e > worst_abs) {
                 worst_abs = e;
@@ -360,7 +347,7 @@ static void test_field_properties(void)
                      NADIR_OK);
         CHECK_EQ_INT(nadir_gravity_accel_field(&g_model, 36, 36, p1, b, NULL),
                      NADIR_OK);
-        CHECK(dist3(a, b) <= 1e-8 * norm3(a));
+        CHECK(fx_dist3(a, b) <= 1e-8 * fx_norm3(a));
     }
 }
 

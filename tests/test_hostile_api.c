@@ -28,6 +28,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "fixtures.h"
 #include "harness.h"
 #include "nadir/nadir.h"
 
@@ -100,9 +101,7 @@ static void make_cfg(nadir_prop_cfg_t *cfg)
 
 static nadir_time_t epoch(void)
 {
-    nadir_time_t t = {0};
-    (void)nadir_time_from_utc(60676, 43200.0, &t, NULL);   /* 2025-01-01 */
-    return t;
+    return fx_utc(60676, 43200.0);   /* 2025-01-01 */
 }
 
 static const double R0[3] = {6878137.0, 0.0, 0.0};

@@ -16,6 +16,7 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "fixtures.h"
 #include "harness.h"
 #include "nadir/nadir.h"
 #include "data/orbit/j2_ref.h"
@@ -25,18 +26,12 @@
 
 static nadir_time_t epoch(void)
 {
-    nadir_time_t t;
-    (void)nadir_time_from_utc(60676, 0.0, &t, NULL);   /* 2025-01-01 */
-    return t;
+    return fx_utc(60676, 0.0);   /* 2025-01-01 */
 }
 
 static nadir_sc_t sc_ball(void)
 {
-    nadir_sc_t sc;
-    memset(&sc, 0, sizeof sc);
-    sc.mass_kg = 100.0;
-    sc.inertia_kg_m2[0][0] = sc.inertia_kg_m2[1][1] = sc.inertia_kg_m2[2][2] = 10.0;
-    return sc;
+    return fx_sc_diag(100.0, 10.0, 10.0, 10.0);
 }
 
 /* Cartesian state from elements a, e, i, raan, argp, true anomaly. */

@@ -15,26 +15,18 @@
  */
 #include <string.h>
 
+#include "fixtures.h"
 #include "harness.h"
 #include "nadir/nadir.h"
 
 static nadir_sc_t sc_diag(double ix, double iy, double iz)
 {
-    nadir_sc_t sc;
-    memset(&sc, 0, sizeof sc);
-    sc.mass_kg = 10.0;
-    sc.inertia_kg_m2[0][0] = ix;
-    sc.inertia_kg_m2[1][1] = iy;
-    sc.inertia_kg_m2[2][2] = iz;
-    return sc;
+    return fx_sc_diag(10.0, ix, iy, iz);
 }
 
 static nadir_time_t epoch(void)
 {
-    nadir_time_t t;
-    uint32_t f = 0;
-    (void)nadir_time_from_utc(60000, 0.0, &t, &f);
-    return t;
+    return fx_utc(60000, 0.0);
 }
 
 static const double R_LEO[3] = {7000e3, 0.0, 0.0};
