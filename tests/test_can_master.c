@@ -159,7 +159,7 @@ static void setup(size_t n, const nadir_rw_master_cfg_t *cfg, int sync_mode)
     bus.nn = n;
     CHECK_EQ_INT(nadir_rw_master_init(&bus.m, cfg, n, master_tx, &bus, bus.now),
                  NADIR_OK);
-    rw_node_default_cfg(&nc);
+    rw_node_cfg_default(&nc);
     nc.sync_mode = sync_mode;
     for (i = 0; i < n; i++) {
         CHECK_EQ_INT(rw_node_init(&bus.node[i], &nc, (uint8_t)(i + 1), bus.now), 0);
@@ -551,7 +551,7 @@ static void test_sync_mode(void)
     nadir_rw_master_cfg_t cfg;
     nadir_wheel_cmd_t c;
     unsigned before;
-    nadir_rw_master_default_cfg(&cfg);
+    nadir_rw_master_cfg_default(&cfg);
     cfg.use_sync = 1;
     cfg.status_period_ns = 20 * MS; /* statuses come with the 20 ms commands */
     setup(2, &cfg, 1);
@@ -627,8 +627,8 @@ static void test_errors(void)
     nadir_wheel_status_t st[NADIR_MAX_WHEELS];
     nadir_rw_event_t ev[4];
     unsigned k;
-    nadir_rw_master_default_cfg(&cfg);
-    nadir_rw_master_default_cfg(NULL);
+    nadir_rw_master_cfg_default(&cfg);
+    nadir_rw_master_cfg_default(NULL);
     CHECK_EQ_INT(nadir_rw_master_init(NULL, &cfg, 1, master_tx, &bus, 0), NADIR_EINVAL);
     CHECK_EQ_INT(nadir_rw_master_init(&m, &cfg, 1, NULL, &bus, 0), NADIR_EINVAL);
     CHECK_EQ_INT(nadir_rw_master_init(&m, &cfg, 0, master_tx, &bus, 0), NADIR_ELIMIT);
@@ -836,7 +836,7 @@ static void test_plausible_speed(void)
     unsigned wrong = 0, refused = 0, taken = 0, k;
     uint32_t bits;
     /* speed limit alone: a rotor that could reach anything in no time */
-    nadir_rw_master_default_cfg(&cfg);
+    nadir_rw_master_cfg_default(&cfg);
     cfg.sheet[0].max_torque_N_m = 1e3;
     cfg.sheet[0].inertia_kg_m2 = 1e-4;
     for (k = 0; k <= 400; k++) {
@@ -865,7 +865,7 @@ static void test_plausible_speed(void)
     CHECK(refused > 100 && taken > 100);
 
     /* the rate: |dOmega| <= 2 * tau_max / J * (dt + 50 ms) + 2e-4 */
-    nadir_rw_master_default_cfg(&cfg);     /* 5 mN m, 1e-4 kg m^2: 50 rad/s^2 */
+    nadir_rw_master_cfg_default(&cfg);     /* 5 mN m, 1e-4 kg m^2: 50 rad/s^2 */
     wrong = refused = taken = 0;
     {
         static const double dts[] = {0.0, 1e-3, 1e-2, 0.1, 1.0};
@@ -904,7 +904,7 @@ static void test_plausible_speed(void)
 
     /* the reported case: a 628 rad/s wheel (1.5e-5 kg m^2, 2 mN m) at
      * 100 rad/s, then +800 and -800 rad/s 1 ms apart */
-    nadir_rw_master_default_cfg(&cfg);
+    nadir_rw_master_cfg_default(&cfg);
     cfg.sheet[0].max_speed_rad_s = 628.0;
     cfg.sheet[0].inertia_kg_m2 = 1.5e-5;
     cfg.sheet[0].max_torque_N_m = 2e-3;
@@ -945,7 +945,7 @@ static void test_plausible_current_hk(void)
     uint64_t t = 1000 * MS;
     unsigned wrong = 0, refused = 0, taken = 0, k;
     uint32_t bits;
-    nadir_rw_master_default_cfg(&cfg);   /* 1 A, 10..45 V, -60..150 degC */
+    nadir_rw_master_cfg_default(&cfg);   /* 1 A, 10..45 V, -60..150 degC */
     for (k = 0; k <= 200; k++) {
         /* -20 .. 20 A in 0.2 A steps, and each side of +-1 A */
         double probe[3];
@@ -1023,7 +1023,7 @@ static void test_plausible_mode_echo(void)
     uint64_t t = 1000 * MS;
     unsigned wrong = 0, refused = 0, taken = 0, e, cm, rm;
     uint32_t bits;
-    nadir_rw_master_default_cfg(&cfg);
+    nadir_rw_master_cfg_default(&cfg);
     /* modes: after a command of mode cm, a status echoing it in mode rm is
      * possible only for rm = cm or IDLE */
     for (cm = 0; cm < 4; cm++) {
@@ -1096,7 +1096,7 @@ static void test_foreign_master(void)
     uint64_t t = 1000 * MS;
     size_t n, k, nev = 0;
     unsigned j;
-    nadir_rw_master_default_cfg(&cfg);
+    nadir_rw_master_cfg_default(&cfg);
     pm_setup(&cfg, 0.0, t);
     feed_hb(2, NADIR_RWBUS_HB_PREOP, t);  /* heard, no status owed */
     (void)nadir_rw_master_events(&pm, ev, NADIR_RW_EVENTS);
@@ -1273,7 +1273,7 @@ static void test_sheet_errors(void)
     nadir_rw_master_t m, before;
     unsigned k, refused = 0, wrong = 0;
     static const double junk[] = {0.0, -1.0, 1e300, -1e300, 0.0 * HUGE_VAL, HUGE_VAL, -HUGE_VAL};
-    nadir_rw_master_default_cfg(&cfg);
+    nadir_rw_master_cfg_default(&cfg);
     memset(&m, 0x5A, sizeof m);
     before = m;
 #define SHEETBAD(stmt) do { bad = cfg; stmt; \
@@ -1321,12 +1321,12 @@ static void test_wheel_model(void)
     nadir_rwbus_msg_t m;
     uint64_t t = 0;
     unsigned k;
-    rw_node_default_cfg(&nc);
+    rw_node_cfg_default(&nc);
     CHECK_EQ_INT(rw_node_init(&n, &nc, 0, 0), -1);
     CHECK_EQ_INT(rw_node_init(&n, &nc, NADIR_MAX_WHEELS + 1, 0), -1);
     nc.inertia_kg_m2 = 0.0;
     CHECK_EQ_INT(rw_node_init(&n, &nc, 1, 0), -1);
-    rw_node_default_cfg(&nc);
+    rw_node_cfg_default(&nc);
     CHECK_EQ_INT(rw_node_init(&n, &nc, 1, 0), 0);
     rw_node_step(&n, t, node_tx, &bus);                           /* boot-up */
     rw_node_rx(&n, &(nadir_can_frame_t){0, 2, 0, {0x01, 0}}, t); /* start */

@@ -7,6 +7,7 @@
  */
 #include <string.h>
 
+#include "fixtures.h"
 #include "harness.h"
 #include "nadir/nadir.h"
 #include "nadir/frames.h"
@@ -18,7 +19,7 @@ static nadir_frames_cfg_t fcfg(void)
     fc.eop.dut1_s = -0.1234;
     fc.eop.xp_rad = 7.0e-7;
     fc.eop.yp_rad = 1.9e-6;
-    fc.have_site = 1;
+    fc.have_site = true;
     fc.site_lat_rad = 0.9;       /* 51.6 deg N */
     fc.site_lon_rad = -0.1;
     fc.site_h_m = 120.0;
@@ -50,9 +51,7 @@ static nadir_state_t make_state(nadir_time_t t)
 
 static nadir_time_t epoch(void)
 {
-    nadir_time_t t;
-    (void)nadir_time_from_utc(60676, 3600.0 * 7.3, &t, NULL);
-    return t;
+    return fx_utc(60676, 3600.0 * 7.3);
 }
 
 static double vdiff(const double *a, const double *b, int n)
@@ -247,7 +246,7 @@ static void test_round_trips(void)
         }
     }
     printf("round trips between every pair of frames: worst %.3g relative\n", worst);
-    CHECK(worst <= 1e-12);
+    CHECK(worst <= 2.7e-14);     /* three times the measured 8.9e-15 */
 }
 
 static void test_errors(void)
@@ -265,7 +264,7 @@ static void test_errors(void)
     CHECK_EQ_INT(nadir_frames_sync(&fc, &b, NADIR_FRAME_ICRF), NADIR_EINVAL);
     b = s; memset(b.pos[NADIR_FRAME_ICRF].r_m, 0, sizeof b.pos[0].r_m);
     CHECK_EQ_INT(nadir_frames_sync(&fc, &b, NADIR_FRAME_ICRF), NADIR_EINVAL);
-    nf.have_site = 0;
+    nf.have_site = false;
     b = s; b.att[NADIR_FRAME_TOPO].q_frame_body[3] = 1.0;
     CHECK_EQ_INT(nadir_frames_sync(&nf, &b, NADIR_FRAME_TOPO), NADIR_EINVAL);
     nf = fcfg(); nf.site_lat_rad = 2.0;

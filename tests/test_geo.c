@@ -4,6 +4,7 @@
 #include "nadir/geo.h"
 #include "nadir/vecmath.h"
 
+#include "fixtures.h"
 #include "harness.h"
 
 #include "data/geo/geo_ref.h"
@@ -13,13 +14,6 @@
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
-
-static double dist3(const double a[3], const double b[3])
-{
-    double d[3];
-    nadir_vec3_axpy(a, -1.0, b, d);
-    return nadir_vec3_norm(d);
-}
 
 /* max |M M^T - I| */
 static double orth_err(double m[3][3])
@@ -92,7 +86,7 @@ static void test_reference(void)
             continue;
         }
         rn = nadir_vec3_norm(&g[3]);
-        er = dist3(r, &g[3]);
+        er = fx_dist3(r, &g[3]);
         /* Forward: a few ulp of |r|. */
         if (er > 8e-16 * rn) {
             ok_fwd = 0;
@@ -158,7 +152,7 @@ static void test_round_trip(void)
                     ok = 0;
                     continue;
                 }
-                d = dist3(r, r2);
+                d = fx_dist3(r, r2);
                 if (d > emax) emax = d;
                 if (fabs(la - lat) > elat) elat = fabs(la - lat);
                 if (fabs(h - hs[k]) > eh) eh = fabs(h - hs[k]);
@@ -166,10 +160,11 @@ static void test_round_trip(void)
         }
     }
     CHECK(ok);
-    /* Requirement 0.1 mm; measured ~1e-8 m (40 000 km: ulp of |r|). */
-    CHECK(emax <= 1e-4);
-    CHECK(eh <= 1e-4);
-    CHECK(elat <= 1e-14);
+    /* Requirement 0.1 mm; asserted at three times the measured 4.0e-8 m,
+     * 3.0e-8 m and 3.3e-16 rad (40 000 km: a few ulp of |r|). */
+    CHECK(emax <= 1.2e-7);
+    CHECK(eh <= 9e-8);
+    CHECK(elat <= 1e-15);
     printf("geo round trip (%d points): max |dr| %.3g m, |dh| %.3g m, "
            "|dlat| %.3g rad\n", RT_NLAT * RT_NLON * RT_NH, emax, eh, elat);
 }
@@ -441,8 +436,9 @@ static void test_lvlh_rate(void)
             }
         }
     }
-    /* Central differences: truncation O(dt^2 w^2) relative, ~1e-9 here. */
-    CHECK(err <= 1e-8 * scale);
+    /* Central differences: truncation O(dt^2 w^2) relative; three times the
+     * measured 2.3e-9 of |w|. */
+    CHECK(err <= 7e-9 * scale);
     printf("lvlh rate vs finite differences: max err %.3g rad/s "
            "(|w| %.3g rad/s)\n", err, scale);
     CHECK_NEAR(wl[0], 0.0, 0.0);

@@ -12,6 +12,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fixtures.h"
 #include "harness.h"
 #include "nadir/gravity.h"
 
@@ -24,20 +25,6 @@
 static nadir_gravity_model_t g_model;   /* large: kept off the stack */
 static nadir_gravity_model_t g_model2;
 static nadir_gfc_parser_t g_parser;
-
-static double norm3(const double v[3])
-{
-    return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-}
-
-static double dist3(const double a[3], const double b[3])
-{
-    double d[3];
-    d[0] = a[0] - b[0];
-    d[1] = a[1] - b[1];
-    d[2] = a[2] - b[2];
-    return norm3(d);
-}
 
 static void fill_sentinel(double a[3], double *u)
 {
@@ -80,8 +67,8 @@ static void test_point_mass(void)
     for (i = 0; i < REF_NPOINTS; i++) {
         CHECK_EQ_INT(nadir_gravity_accel_point_mass(3.986004415e14, ref_r[i],
                                                     a, &u), NADIR_OK);
-        CHECK(dist3(a, ref_central[i]) <= 4.0 * DBL_EPSILON *
-                                              norm3(ref_central[i]));
+        CHECK(fx_dist3(a, ref_central[i]) <= 4.0 * DBL_EPSILON *
+                                              fx_norm3(ref_central[i]));
     }
 
     /* Aliasing a = r. */
@@ -161,27 +148,27 @@ static void test_zonal(void)
                                                &ub), NADIR_OK);
         CHECK_EQ_INT(nadir_gravity_accel_field(&g_model, 6, 0, ref_r[i], c,
                                                &uc), NADIR_OK);
-        if (dist3(a, b) / norm3(b) > worst_field) {
-            worst_field = dist3(a, b) / norm3(b);
+        if (fx_dist3(a, b) / fx_norm3(b) > worst_field) {
+            worst_field = fx_dist3(a, b) / fx_norm3(b);
         }
-        CHECK(dist3(a, b) <= 4.0 * DBL_EPSILON * norm3(b));
-        CHECK(dist3(b, c) <= 4.0 * DBL_EPSILON * norm3(b));
+        CHECK(fx_dist3(a, b) <= 4.0 * DBL_EPSILON * fx_norm3(b));
+        CHECK(fx_dist3(b, c) <= 4.0 * DBL_EPSILON * fx_norm3(b));
         CHECK_REL(u, ub, 4.0 * DBL_EPSILON);
         CHECK_REL(uc, ub, 4.0 * DBL_EPSILON);
         /* And against the 50-digit reference (case 4: degree 6, order 0). */
         {
-            double ref_pert[3], e = dist3(a, ref_a[4][i]);
+            double ref_pert[3], e = fx_dist3(a, ref_a[4][i]);
             ref_pert[0] = ref_a[4][i][0] - ref_central[i][0];
             ref_pert[1] = ref_a[4][i][1] - ref_central[i][1];
             ref_pert[2] = ref_a[4][i][2] - ref_central[i][2];
-            if (e / norm3(ref_a[4][i]) > worst_ref) {
-                worst_ref = e / norm3(ref_a[4][i]);
+            if (e / fx_norm3(ref_a[4][i]) > worst_ref) {
+                worst_ref = e / fx_norm3(ref_a[4][i]);
             }
-            if (norm3(ref_r[i]) < 2.0 * re &&
-                e / norm3(ref_pert) > worst_ref_pert) {
-                worst_ref_pert = e / norm3(ref_pert);
+            if (fx_norm3(ref_r[i]) < 2.0 * re &&
+                e / fx_norm3(ref_pert) > worst_ref_pert) {
+                worst_ref_pert = e / fx_norm3(ref_pert);
             }
-            CHECK(e <= 1e-15 * norm3(ref_a[4][i]));
+            CHECK(e <= 1e-15 * fx_norm3(ref_a[4][i]));
             CHECK_REL(u, ref_u[4][i], 1e-15);
         }
     }
@@ -196,7 +183,7 @@ static void test_zonal(void)
                      NADIR_OK);
         CHECK_EQ_INT(nadir_gravity_accel_field(&g_model, d, 0, r, b, &ub),
                      NADIR_OK);
-        CHECK(dist3(a, b) <= 4.0 * DBL_EPSILON * norm3(b));
+        CHECK(fx_dist3(a, b) <= 4.0 * DBL_EPSILON * fx_norm3(b));
         CHECK_REL(u, ub, 4.0 * DBL_EPSILON);
     }
     CHECK_EQ_INT(nadir_gravity_accel_zonal(gm, re, NULL, 1, r, a, NULL),
@@ -212,9 +199,9 @@ static void test_zonal(void)
                      NADIR_OK);
         CHECK_EQ_INT(nadir_gravity_accel_zonal(gm, re, j, 6, r2, a2, NULL),
                      NADIR_OK);
-        CHECK_NEAR(a2[0], -a1[1], 4.0 * DBL_EPSILON * norm3(a1));
-        CHECK_NEAR(a2[1], a1[0], 4.0 * DBL_EPSILON * norm3(a1));
-        CHECK_NEAR(a2[2], a1[2], 4.0 * DBL_EPSILON * norm3(a1));
+        CHECK_NEAR(a2[0], -a1[1], 4.0 * DBL_EPSILON * fx_norm3(a1));
+        CHECK_NEAR(a2[1], a1[0], 4.0 * DBL_EPSILON * fx_norm3(a1));
+        CHECK_NEAR(a2[2], a1[2], 4.0 * DBL_EPSILON * fx_norm3(a1));
     }
 
     /* Aliasing a = r. */
@@ -277,20 +264,20 @@ static void test_field_reference(void)
             pert[0] = ref_a[ci][i][0] - ref_central[i][0];
             pert[1] = ref_a[ci][i][1] - ref_central[i][1];
             pert[2] = ref_a[ci][i][2] - ref_central[i][2];
-            e = dist3(a, ref_a[ci][i]);
+            e = fx_dist3(a, ref_a[ci][i]);
             /* The target: 1e-12 of |a|.  (Measured: a few 1e-16.) */
-            CHECK(e <= 1e-12 * norm3(ref_a[ci][i]));
+            CHECK(e <= 1e-12 * fx_norm3(ref_a[ci][i]));
             /* Tighter, to catch a regression long before the target. */
-            CHECK(e <= 1e-15 * norm3(ref_a[ci][i]));
+            CHECK(e <= 1e-15 * fx_norm3(ref_a[ci][i]));
             CHECK_REL(u, ref_u[ci][i], 1e-15);
-            if (e / norm3(ref_a[ci][i]) > worst) {
-                worst = e / norm3(ref_a[ci][i]);
+            if (e / fx_norm3(ref_a[ci][i]) > worst) {
+                worst = e / fx_norm3(ref_a[ci][i]);
             }
             /* Relative to the non-central part, where it is not tiny
              * (within 2 R; far out it falls below the rounding of |a|). */
-            if (norm3(ref_r[i]) < 2.0 * 6378136.3 &&
-                e / norm3(pert) > worst_pert) {
-                worst_pert = e / norm3(pert);
+            if (fx_norm3(ref_r[i]) < 2.0 * 6378136.3 &&
+                e / fx_norm3(pert) > worst_pert) {
+                worst_pert = e / fx_norm3(pert);
             }
             if (e > worst_abs) {
                 worst_abs = e;
@@ -360,7 +347,7 @@ static void test_field_properties(void)
                      NADIR_OK);
         CHECK_EQ_INT(nadir_gravity_accel_field(&g_model, 36, 36, p1, b, NULL),
                      NADIR_OK);
-        CHECK(dist3(a, b) <= 1e-8 * norm3(a));
+        CHECK(fx_dist3(a, b) <= 1e-8 * fx_norm3(a));
     }
 }
 
@@ -548,17 +535,17 @@ static nadir_status_t feed(const char *const *lines, size_t n, int degree,
                            nadir_gravity_model_t *out)
 {
     size_t i;
-    nadir_status_t st = nadir_gfc_begin(&g_parser, degree);
+    nadir_status_t st = nadir_gravity_gfc_begin(&g_parser, degree);
     if (st != NADIR_OK) {
         return st;
     }
     for (i = 0; i < n; i++) {
-        st = nadir_gfc_line(&g_parser, lines[i], strlen(lines[i]));
+        st = nadir_gravity_gfc_line(&g_parser, lines[i], strlen(lines[i]));
         if (st != NADIR_OK) {
             return st;
         }
     }
-    return nadir_gfc_finish(&g_parser, out);
+    return nadir_gravity_gfc_finish(&g_parser, out);
 }
 
 static double ulps(double got, double want);
@@ -621,11 +608,11 @@ static void test_gfc_valid(void)
     /* A line need not be NUL-terminated: len bytes are read, no more. */
     {
         char buf[64];
-        CHECK_EQ_INT(nadir_gfc_begin(&g_parser, 0), NADIR_OK);
+        CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, 0), NADIR_OK);
         memcpy(buf, "radius 6378137.0XXXX", 20);
-        CHECK_EQ_INT(nadir_gfc_line(&g_parser, buf, 16), NADIR_OK);
+        CHECK_EQ_INT(nadir_gravity_gfc_line(&g_parser, buf, 16), NADIR_OK);
         CHECK_NEAR(g_parser.work.radius_m, 6378137.0, 0.0);
-        CHECK_EQ_INT(nadir_gfc_line(&g_parser, NULL, 0), NADIR_OK);
+        CHECK_EQ_INT(nadir_gravity_gfc_line(&g_parser, NULL, 0), NADIR_OK);
     }
 
     /* A NUL byte anywhere in a line (header or data, at every position,
@@ -645,9 +632,9 @@ static void test_gfc_valid(void)
                 size_t i, npre = (li == 0) ? 2 : 4;
                 nadir_gravity_model_t before_work;
                 uint8_t before_seen[sizeof g_parser.seen];
-                CHECK_EQ_INT(nadir_gfc_begin(&g_parser, 2), NADIR_OK);
+                CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, 2), NADIR_OK);
                 for (i = 0; i < npre; i++) {
-                    (void)nadir_gfc_line(&g_parser, pre[i], strlen(pre[i]));
+                    (void)nadir_gravity_gfc_line(&g_parser, pre[i], strlen(pre[i]));
                 }
                 CHECK_EQ_INT(g_parser.error, NADIR_GFC_OK);
                 memcpy(&before_work, &g_parser.work, sizeof before_work);
@@ -655,7 +642,7 @@ static void test_gfc_valid(void)
                 memcpy(buf, l, len);
                 buf[pos] = '\0';
                 tried++;
-                if (nadir_gfc_line(&g_parser, buf, len) == NADIR_EINVAL
+                if (nadir_gravity_gfc_line(&g_parser, buf, len) == NADIR_EINVAL
                     && g_parser.error == NADIR_GFC_ENUL
                     && g_parser.error_line == g_parser.line
                     && memcmp(&before_work, &g_parser.work, sizeof before_work) == 0
@@ -664,7 +651,7 @@ static void test_gfc_valid(void)
                 }
                 memset(&g_model2, 0x5a, sizeof g_model2);
                 memcpy(&g_model, &g_model2, sizeof g_model);
-                CHECK_EQ_INT(nadir_gfc_finish(&g_parser, &g_model), NADIR_EINVAL);
+                CHECK_EQ_INT(nadir_gravity_gfc_finish(&g_parser, &g_model), NADIR_EINVAL);
                 CHECK(memcmp(&g_model, &g_model2, sizeof g_model) == 0);
             }
         }
@@ -691,13 +678,13 @@ static void test_gfc_file(void)
         printf("     run from the repository root\n");
         return;
     }
-    CHECK_EQ_INT(nadir_gfc_begin(&g_parser, 4), NADIR_OK);
+    CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, 4), NADIR_OK);
     while (st == NADIR_OK && fgets(buf, sizeof buf, f) != NULL) {
-        st = nadir_gfc_line(&g_parser, buf, strlen(buf));
+        st = nadir_gravity_gfc_line(&g_parser, buf, strlen(buf));
     }
     fclose(f);
     CHECK_EQ_INT(st, NADIR_OK);
-    CHECK_EQ_INT(nadir_gfc_finish(&g_parser, &g_model), NADIR_OK);
+    CHECK_EQ_INT(nadir_gravity_gfc_finish(&g_parser, &g_model), NADIR_OK);
     CHECK_EQ_INT(g_parser.line, SMALL_N);
     CHECK_EQ_INT(feed(small_gfc, SMALL_N, 4, &g_model2), NADIR_OK);
     for (k = 0; k < NADIR_GRAVITY_NCOEF; k++) {
@@ -970,9 +957,9 @@ static void test_gfc_malformed(void)
         CHECK_EQ_INT(g_parser.error_m, bc->m);
         CHECK(same);
         /* Sticky: later lines and finish give the same status. */
-        st2 = nadir_gfc_line(&g_parser, "gfc 2 0 0 0", 11);
+        st2 = nadir_gravity_gfc_line(&g_parser, "gfc 2 0 0 0", 11);
         CHECK_EQ_INT(st2, bc->status);
-        st2 = nadir_gfc_finish(&g_parser, &g_model);
+        st2 = nadir_gravity_gfc_finish(&g_parser, &g_model);
         CHECK_EQ_INT(st2, bc->status);
         CHECK_EQ_INT(g_parser.error_line, bc->line);
         CHECK(memcmp(&g_model, &g_model2, sizeof g_model) == 0);
@@ -989,18 +976,18 @@ static void test_gfc_malformed(void)
         static char longl[NADIR_GFC_MAX_LINE + 8];
         memset(longl, ' ', sizeof longl);
         longl[0] = 'x';
-        CHECK_EQ_INT(nadir_gfc_begin(&g_parser, 2), NADIR_OK);
-        CHECK_EQ_INT(nadir_gfc_line(&g_parser, longl, NADIR_GFC_MAX_LINE),
+        CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, 2), NADIR_OK);
+        CHECK_EQ_INT(nadir_gravity_gfc_line(&g_parser, longl, NADIR_GFC_MAX_LINE),
                      NADIR_OK);
         longl[NADIR_GFC_MAX_LINE] = '\n';
-        CHECK_EQ_INT(nadir_gfc_line(&g_parser, longl, NADIR_GFC_MAX_LINE + 1),
+        CHECK_EQ_INT(nadir_gravity_gfc_line(&g_parser, longl, NADIR_GFC_MAX_LINE + 1),
                      NADIR_OK);
-        CHECK_EQ_INT(nadir_gfc_line(&g_parser, longl, NADIR_GFC_MAX_LINE + 2),
+        CHECK_EQ_INT(nadir_gravity_gfc_line(&g_parser, longl, NADIR_GFC_MAX_LINE + 2),
                      NADIR_EINVAL);
         CHECK_EQ_INT(g_parser.error, NADIR_GFC_ELONG);
         CHECK_EQ_INT(g_parser.error_line, 3);
-        CHECK_EQ_INT(nadir_gfc_begin(&g_parser, 2), NADIR_OK);
-        CHECK_EQ_INT(nadir_gfc_line(&g_parser, longl, sizeof longl),
+        CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, 2), NADIR_OK);
+        CHECK_EQ_INT(nadir_gravity_gfc_line(&g_parser, longl, sizeof longl),
                      NADIR_EINVAL);
         CHECK_EQ_INT(g_parser.error, NADIR_GFC_ELONG);
     }
@@ -1009,28 +996,28 @@ static void test_gfc_malformed(void)
     {
         static const char *const ok[] = {HDR, "end_of_head", D2};
         CHECK_EQ_INT(feed(ok, 7, 2, &g_model), NADIR_OK);
-        CHECK_EQ_INT(nadir_gfc_line(&g_parser, "gfc 2 0 0 0", 11),
+        CHECK_EQ_INT(nadir_gravity_gfc_line(&g_parser, "gfc 2 0 0 0", 11),
                      NADIR_EINVAL);
         CHECK_EQ_INT(g_parser.error, NADIR_GFC_EDONE);
         CHECK_EQ_INT(g_parser.error_line, 8);
         CHECK_EQ_INT(feed(ok, 7, 2, &g_model), NADIR_OK);
         g_model2 = g_model;
-        CHECK_EQ_INT(nadir_gfc_finish(&g_parser, &g_model), NADIR_EINVAL);
+        CHECK_EQ_INT(nadir_gravity_gfc_finish(&g_parser, &g_model), NADIR_EINVAL);
         CHECK_EQ_INT(g_parser.error, NADIR_GFC_EDONE);
         CHECK(memcmp(&g_model, &g_model2, sizeof g_model) == 0);
     }
 
     /* Argument errors. */
-    CHECK_EQ_INT(nadir_gfc_begin(NULL, 2), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_gfc_begin(&g_parser, -1), NADIR_ERANGE);
-    CHECK_EQ_INT(nadir_gfc_begin(&g_parser, NADIR_MAX_GRAVITY_DEGREE + 1),
+    CHECK_EQ_INT(nadir_gravity_gfc_begin(NULL, 2), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, -1), NADIR_ERANGE);
+    CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, NADIR_MAX_GRAVITY_DEGREE + 1),
                  NADIR_ELIMIT);
-    CHECK_EQ_INT(nadir_gfc_begin(&g_parser, 2), NADIR_OK);
-    CHECK_EQ_INT(nadir_gfc_line(NULL, "x", 1), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_gfc_line(&g_parser, NULL, 3), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, 2), NADIR_OK);
+    CHECK_EQ_INT(nadir_gravity_gfc_line(NULL, "x", 1), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_gravity_gfc_line(&g_parser, NULL, 3), NADIR_EINVAL);
     CHECK_EQ_INT(g_parser.error, NADIR_GFC_OK);
-    CHECK_EQ_INT(nadir_gfc_finish(NULL, &g_model), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_gfc_finish(&g_parser, NULL), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_gravity_gfc_finish(NULL, &g_model), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_gravity_gfc_finish(&g_parser, NULL), NADIR_EINVAL);
     CHECK_EQ_INT(g_parser.error, NADIR_GFC_OK);
 
     /* Every error has its own text. */
@@ -1134,7 +1121,7 @@ int main(void)
     CHECK_EQ_INT(nadir_gravity_load_egm2008(&g_model,
                                             NADIR_GRAVITY_EGM2008_DEGREE),
                  NADIR_ELIMIT);
-    CHECK_EQ_INT(nadir_gfc_begin(&g_parser, NADIR_MAX_GRAVITY_DEGREE + 1),
+    CHECK_EQ_INT(nadir_gravity_gfc_begin(&g_parser, NADIR_MAX_GRAVITY_DEGREE + 1),
                  NADIR_ELIMIT);
     CHECK_EQ_INT(nadir_gravity_load_egm2008(&g_model,
                                             NADIR_MAX_GRAVITY_DEGREE),

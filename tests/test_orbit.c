@@ -16,6 +16,7 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "fixtures.h"
 #include "harness.h"
 #include "nadir/nadir.h"
 #include "data/orbit/j2_ref.h"
@@ -25,18 +26,12 @@
 
 static nadir_time_t epoch(void)
 {
-    nadir_time_t t;
-    (void)nadir_time_from_utc(60676, 0.0, &t, NULL);   /* 2025-01-01 */
-    return t;
+    return fx_utc(60676, 0.0);   /* 2025-01-01 */
 }
 
 static nadir_sc_t sc_ball(void)
 {
-    nadir_sc_t sc;
-    memset(&sc, 0, sizeof sc);
-    sc.mass_kg = 100.0;
-    sc.inertia_kg_m2[0][0] = sc.inertia_kg_m2[1][1] = sc.inertia_kg_m2[2][2] = 10.0;
-    return sc;
+    return fx_sc_diag(100.0, 10.0, 10.0, 10.0);
 }
 
 /* Cartesian state from elements a, e, i, raan, argp, true anomaly. */
@@ -106,16 +101,18 @@ static void two_body_case(const char *name, double a, double e, double inc,
         }
     }
     printf("two-body %s, 1 day, dt %g s (%u integrator steps per step): max |dr| %.3g m,"
-           " |dv| %.3g m/s\n", name, dt, (unsigned)s.orbit.substeps, worst, worst_v);
+           " |dv| %.3g m/s\n", name, dt, (unsigned)p.work.memory.substeps, worst, worst_v);
     CHECK(worst <= tol_m);
 }
 
 static void test_two_body(void)
 {
-    two_body_case("LEO (a 6778 km, e 0.001)", 6778137.0, 0.001, 0.9, 10.0, 1e-3);
-    two_body_case("LEO at dt 60 s", 6778137.0, 0.001, 0.9, 60.0, 1e-3);
-    two_body_case("Molniya (a 26600 km, e 0.74)", 26600e3, 0.74, 1.1071, 60.0, 1e-3);
-    two_body_case("GEO (a 42164 km)", 42164e3, 0.0002, 0.001, 60.0, 1e-3);
+    /* tolerances: three times the measured 3.3e-7, 4.0e-7, 2.5e-6 and
+     * 1.1e-7 m (nadir/prop.h) */
+    two_body_case("LEO (a 6778 km, e 0.001)", 6778137.0, 0.001, 0.9, 10.0, 1.0e-6);
+    two_body_case("LEO at dt 60 s", 6778137.0, 0.001, 0.9, 60.0, 1.2e-6);
+    two_body_case("Molniya (a 26600 km, e 0.74)", 26600e3, 0.74, 1.1071, 60.0, 7.5e-6);
+    two_body_case("GEO (a 42164 km)", 42164e3, 0.0002, 0.001, 60.0, 3.3e-7);
 }
 
 static void test_third_body_tidal(void)
@@ -163,7 +160,7 @@ static void test_drag_srp(void)
     cfg.gravity = NADIR_GRAVITY_NONE;
     cfg.area_m2 = 2.0;
     cfg.cr = 1.5;
-    cfg.srp = 1;
+    cfg.srp = true;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
     /* Sunward of the Earth: full flux, pushed away from the Sun. */
     nadir_vec3_scale(sun, 7000e3 / nadir_vec3_norm(sun), r);
@@ -183,8 +180,8 @@ static void test_drag_srp(void)
     CHECK_NEAR(nadir_vec3_norm(a), 0.0, 0.0);
     /* Drag: against the velocity relative to the atmosphere, with the
      * Harris-Priester density, at 400 km. */
-    cfg.srp = 0;
-    cfg.drag = 1;
+    cfg.srp = false;
+    cfg.drag = true;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
     r[0] = 6778137.0;
     r[1] = r[2] = 0.0;
@@ -205,21 +202,24 @@ static void nodes_match(const nadir_prop_t *p, const double r[3], const double v
                         long *same, long *nodes)
 {
     static nadir_state_t s, big;
+    static nadir_prop_t ps, pb;     /* one propagator per object */
     double q[4] = {0, 0, 0, 1}, w[3] = {0, 0, 0};
     long k;
     *same = 0;
     *nodes = 0;
+    ps = *p;
+    pb = *p;
     if (nadir_state_init(&s, p, epoch(), r, v, q, w, NULL) != NADIR_OK
         || nadir_state_init(&big, p, epoch(), r, v, q, w, NULL) != NADIR_OK) {
         return;
     }
     for (k = 1; k <= 17 * 200; k++) {
-        if (nadir_prop_step(p, &s, NULL, NULL, 1.0) < 0) {
+        if (nadir_prop_step(&ps, &s, NULL, NULL, 1.0) < 0) {
             return;
         }
         if (k % 17 == 0) {
-            if (nadir_prop_step(p, &big, NULL, NULL, 17.0) < 0 || s.orbit.h_s != 17.0
-                || big.orbit.h_s != 17.0) {
+            if (nadir_prop_step(&pb, &big, NULL, NULL, 17.0) < 0
+                || ps.work.memory.h_s != 17.0 || pb.work.memory.h_s != 17.0) {
                 return;
             }
             (*nodes)++;
@@ -272,10 +272,11 @@ static void test_between_nodes(void)
     }
     printf("two-body LEO, 2 h of calls of 0.05..1 s between nodes %.0f s apart: "
            "max |dr| %.3g m, |dv| %.3g m/s, |da|/|a| %.3g, %ld start(s)\n",
-           s.orbit.h_s, worst, worst_v, worst_a, starts);
-    CHECK(worst <= 1e-6);
-    CHECK(worst_v <= 1e-8);
-    CHECK(worst_a <= 1e-9);
+           p.work.memory.h_s, worst, worst_v, worst_a, starts);
+    /* three times the measured 2.3e-8 m, 2.0e-9 m/s, 8.4e-11 */
+    CHECK(worst <= 7e-8);
+    CHECK(worst_v <= 6e-9);
+    CHECK(worst_a <= 2.5e-10);
     CHECK(starts == 1);
     /* nodes: calls of 1 s (a node every 17, evaluated ahead in parts)
      * against calls of 17 s (each one node, evaluated at once) */
@@ -286,8 +287,8 @@ static void test_between_nodes(void)
     cfg.gravity = NADIR_GRAVITY_FIELD;
     cfg.degree = 21;
     cfg.third_body = NADIR_THIRD_SUN | NADIR_THIRD_MOON;
-    cfg.drag = 1;
-    cfg.srp = 1;
+    cfg.drag = true;
+    cfg.srp = true;
     cfg.area_m2 = 1.0;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
     nodes_match(&p, r, v, &same, &nodes);
@@ -315,26 +316,27 @@ static void test_cache_prefetch(void)
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
     CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), r, v, q, w, NULL), NADIR_OK);
     CHECK(nadir_prop_step(&p, &s, NULL, NULL, 0.1) >= 0);
-    last_k = s.orbit.q_k;
+    last_k = p.work.memory.q_k;
     for (k = 0; k < 3L * 36000L; k++) {
         if (nadir_prop_step(&p, &s, NULL, NULL, 0.1) < 0) {
             CHECK(0);
             return;
         }
-        if (s.orbit.q_k != last_k) {
+        if (p.work.memory.q_k != last_k) {
             nadir_time_t g;
             double j1, j2, qd[3][3], sun[6], moon[6];
             refreshes++;
-            prepared += s.orbit.pre_k == s.orbit.q_k + 1 && s.orbit.pre_part > 0;
-            g.tt_ns = (s.orbit.q_k + 1) * (int64_t)NADIR_ORBIT_CACHE_GRID_S * INT64_C(1000000000);
+            prepared += p.work.memory.pre_k == p.work.memory.q_k + 1 && p.work.memory.pre_part > 0;
+            g.tt_ns = (p.work.memory.q_k + 1) * (int64_t)NADIR_ORBIT_CACHE_GRID_S
+                      * INT64_C(1000000000);
             nadir_time_tt_jd(g, &j1, &j2);
             CHECK_EQ_INT(nadir_earth_icrf_to_cirs(j1, j2, 0.0, 0.0, qd), NADIR_OK);
             CHECK_EQ_INT(nadir_ephem_sun_moon(j1, j2, sun, sun + 3, moon, moon + 3), NADIR_OK);
-            same += memcmp(qd, s.orbit.q1, sizeof qd) == 0
-                    && memcmp(sun, s.orbit.sun1, sizeof sun) == 0
-                    && memcmp(moon, s.orbit.moon1, sizeof moon) == 0
-                    && s.orbit.e_k == s.orbit.q_k;
-            last_k = s.orbit.q_k;
+            same += memcmp(qd, p.work.memory.q1, sizeof qd) == 0
+                    && memcmp(sun, p.work.memory.sun1, sizeof sun) == 0
+                    && memcmp(moon, p.work.memory.moon1, sizeof moon) == 0
+                    && p.work.memory.e_k == p.work.memory.q_k;
+            last_k = p.work.memory.q_k;
         }
     }
     printf("hourly caches over 3 h at 10 Hz: %ld refreshes, %ld from the prepared grid point,"
@@ -351,7 +353,7 @@ static void test_prop_start(void)
 {
     nadir_sc_t sc = sc_ball();
     nadir_prop_cfg_t cfg;
-    nadir_prop_t p;
+    static nadir_prop_t p, pb, pk;
     nadir_state_t a, b, keep;
     double r[3] = {6778137.0, 0, 0}, v[3] = {0, 5422.6, 5422.6}, q[4] = {0, 0, 0, 1};
     double w[3] = {0, 0, 0};
@@ -363,11 +365,12 @@ static void test_prop_start(void)
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
     CHECK_EQ_INT(nadir_state_init(&a, &p, epoch(), r, v, q, w, NULL), NADIR_OK);
     b = a;
-    CHECK_EQ_INT(nadir_prop_start(&p, &b, 0.1), NADIR_OK);
-    CHECK(memcmp(&a, &b, offsetof(nadir_state_t, orbit)) == 0);
+    pb = p;
+    CHECK_EQ_INT(nadir_prop_start(&pb, &b, 0.1), NADIR_OK);
+    CHECK(memcmp(&a, &b, sizeof a) == 0);
     for (k = 0; k < 5000; k++) {
         if (nadir_prop_step(&p, &a, NULL, NULL, 0.1) < 0
-            || nadir_prop_step(&p, &b, NULL, NULL, 0.1) < 0) {
+            || nadir_prop_step(&pb, &b, NULL, NULL, 0.1) < 0) {
             CHECK(0);
             return;
         }
@@ -379,25 +382,27 @@ static void test_prop_start(void)
     }
     CHECK(starts == 0);
     CHECK(same == 5000);
-    /* errors: nothing written but the integrator's memory */
+    /* errors: nothing written */
     keep = b;
+    pk = pb;
     CHECK_EQ_INT(nadir_prop_start(NULL, &b, 0.1), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_prop_start(&p, NULL, 0.1), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_prop_start(&p, &b, 0.0), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_prop_start(&p, &b, -1.0), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_prop_start(&p, &b, NAN), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_prop_start(&p, &b, 1e-10), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_start(&pb, NULL, 0.1), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_start(&pb, &b, 0.0), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_start(&pb, &b, -1.0), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_start(&pb, &b, NAN), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_start(&pb, &b, 1e-10), NADIR_EINVAL);
     CHECK(memcmp(&b, &keep, sizeof b) == 0);
+    CHECK(memcmp(&pb, &pk, offsetof(nadir_prop_t, work.saved)) == 0);
     b.pos[NADIR_FRAME_ICRF].v_m_s[1] = INFINITY;
-    CHECK_EQ_INT(nadir_prop_start(&p, &b, 0.1), NADIR_EINVAL);
-    CHECK(memcmp(&b, &keep, offsetof(nadir_state_t, pos)) == 0);
+    CHECK_EQ_INT(nadir_prop_start(&pb, &b, 0.1), NADIR_EINVAL);
+    CHECK(memcmp(&pb, &pk, offsetof(nadir_prop_t, work.saved)) == 0);
     b = keep;
     /* no orbit forces: nothing to start */
     cfg.gravity = NADIR_GRAVITY_NONE;
     cfg.third_body = 0;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
     CHECK_EQ_INT(nadir_prop_start(&p, &b, 0.1), NADIR_OK);
-    CHECK(b.orbit.valid == 0);
+    CHECK(p.work.memory.valid == 0);
 }
 
 /* The attitude environment between nodes (density, Sun) interpolated
@@ -415,7 +420,7 @@ static void test_env_between_nodes(void)
     const double gm = NADIR_GM_EARTH_M3_S2;
     nadir_prop_cfg_default(&cfg);
     cfg.gravity = NADIR_GRAVITY_J2;
-    cfg.drag = 1;
+    cfg.drag = true;
     cfg.area_m2 = 0.1;
     cfg.torques = NADIR_TORQUE_AERO | NADIR_TORQUE_SRP;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
@@ -427,11 +432,12 @@ static void test_env_between_nodes(void)
             return;
         }
         if (k % 7 == 0) {
-            nadir_orbit_envpt_t a, b;
-            nadir_orbit_mem_t direct = s.orbit;
+            nadir_orbit_torque_env_t a, b;
+            static nadir_orbit_work_t direct;
             double d[3];
-            direct.valid = 0;         /* the models at this point */
-            if (nadir_orbit_env(&p, &s.orbit, s.t, s.pos[NADIR_FRAME_ICRF].r_m, 1, &a, NULL)
+            direct = p.work;
+            direct.memory.valid = 0;  /* the models at this point */
+            if (nadir_orbit_env(&p, &p.work, s.t, s.pos[NADIR_FRAME_ICRF].r_m, 1, &a, NULL)
                     != NADIR_OK
                 || nadir_orbit_env(&p, &direct, s.t, s.pos[NADIR_FRAME_ICRF].r_m, 1, &b, NULL)
                        != NADIR_OK) {
@@ -445,18 +451,19 @@ static void test_env_between_nodes(void)
         }
     }
     printf("attitude environment between nodes %.0f s apart (%ld points, 2 orbits at"
-           " 10 Hz): density %.2g relative, Sun %.2g m\n", s.orbit.h_s, n, worst_rho,
+           " 10 Hz): density %.2g relative, Sun %.2g m\n", p.work.memory.h_s, n, worst_rho,
            worst_sun);
     CHECK(n > 10000);
-    CHECK(worst_rho <= 2e-4);
-    CHECK(worst_sun <= 1.0);
+    /* about three times the measured 8.9e-5 and 0.25 m */
+    CHECK(worst_rho <= 2.7e-4);
+    CHECK(worst_sun <= 0.75);
 }
 
 static void test_restart_and_errors(void)
 {
     nadir_sc_t sc = sc_ball();
     nadir_prop_cfg_t cfg, b;
-    nadir_prop_t p;
+    static nadir_prop_t p, p0;
     nadir_state_t s, s0;
     double r[3] = {6778137.0, 0, 0}, v[3] = {0, 7668.6, 0}, q[4] = {0, 0, 0, 1}, w[3] = {0, 0, 0};
     double a[3];
@@ -482,7 +489,7 @@ static void test_restart_and_errors(void)
      * a grid of its own */
     CHECK(nadir_prop_step(&p, &s, NULL, NULL, 20000.0) >= 0);
     CHECK((s.flags & NADIR_FLAG_ORBIT_START) != 0);
-    CHECK(s.orbit.h_s > 10.0);
+    CHECK(p.work.memory.h_s > 10.0);
     /* a finite but absurd velocity (found by the scenario fuzzer): outside
      * the envelope (NADIR_MAX_SPEED_M_S), a range error for the state's
      * set-up, the step and the start, and nothing written */
@@ -499,16 +506,17 @@ static void test_restart_and_errors(void)
         CHECK(memcmp(&s, &s0, sizeof s) == 0);
     }
     /* an orbit below the density tables fails and changes nothing */
-    cfg.drag = 1;
+    cfg.drag = true;
     cfg.area_m2 = 1.0;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
     r[0] = 6378137.0 + 80e3;
     CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), r, v, q, w, NULL), NADIR_OK);
     s0 = s;
+    p0 = p;
     CHECK_EQ_INT(nadir_prop_step(&p, &s, NULL, NULL, 10.0), NADIR_ERANGE);
-    /* the physical state is untouched; the integrator's memory restarts */
-    CHECK(memcmp(&s, &s0, offsetof(nadir_state_t, orbit)) == 0);
-    CHECK(s.orbit.valid == 0);
+    /* the state and the integrator's memory are untouched */
+    CHECK(memcmp(&s, &s0, sizeof s) == 0);
+    CHECK(memcmp(&p, &p0, offsetof(nadir_prop_t, work.saved)) == 0);
     /* configuration errors */
     b = cfg; b.degree = 7; b.gravity = NADIR_GRAVITY_ZONAL;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &b), NADIR_ERANGE);
@@ -523,10 +531,6 @@ static void test_restart_and_errors(void)
     b = cfg; b.re_m = 0.0;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &b), NADIR_EINVAL);
     b = cfg; b.zonal_j[1] = NAN;
-    CHECK_EQ_INT(nadir_prop_init(&p, &sc, &b), NADIR_EINVAL);
-    b = cfg; b.drag = 2;
-    CHECK_EQ_INT(nadir_prop_init(&p, &sc, &b), NADIR_EINVAL);
-    b = cfg; b.srp = -1;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &b), NADIR_EINVAL);
     b = cfg; b.third_body = 4;
     CHECK_EQ_INT(nadir_prop_init(&p, &sc, &b), NADIR_EINVAL);
@@ -598,6 +602,11 @@ static double against_reference(const nadir_prop_cfg_t *cfg, const double r0[3],
     return worst;
 }
 
+/* One day against a reference (J2, EGM2008 21x21): about three times the
+ * measured 0.62 mm and 6.9e-7 m/s. */
+#define J2_TOL_M 1.9e-3
+#define J2_TOL_M_S 2.1e-6
+
 static void test_j2_reference(void)
 {
     nadir_prop_cfg_t cfg;
@@ -610,16 +619,17 @@ static void test_j2_reference(void)
     e = against_reference(&cfg, J2_REF_R0_M, J2_REF_V0_M_S, J2_REF_PV, J2_REF_N, 10.0, &ev);
     printf("J2 LEO, 1 day, dt 10 s, vs the extended-precision reference: max |dr| %.3g m,"
            " |dv| %.3g m/s\n", e, ev);
-    CHECK(e <= 0.01);
+    /* three times the measured 0.62 mm and 6.9e-7 m/s (nadir/prop.h) */
+    CHECK(e <= J2_TOL_M && ev <= J2_TOL_M_S);
     e = against_reference(&cfg, J2_REF_R0_M, J2_REF_V0_M_S, J2_REF_PV, J2_REF_N, 60.0, &ev);
     printf("J2 LEO, 1 day, dt 60 s: max |dr| %.3g m, |dv| %.3g m/s\n", e, ev);
-    CHECK(e <= 0.01);
+    CHECK(e <= J2_TOL_M && ev <= J2_TOL_M_S);
     /* calls at 10 Hz: the integrator steps every ~170 calls, the rest is
      * interpolated between its nodes */
     e = against_reference(&cfg, J2_REF_R0_M, J2_REF_V0_M_S, J2_REF_PV, J2_REF_N, 0.1, &ev);
     printf("J2 LEO, 1 day, dt 0.1 s (interpolated between nodes): max |dr| %.3g m,"
            " |dv| %.3g m/s\n", e, ev);
-    CHECK(e <= 0.01);
+    CHECK(e <= J2_TOL_M && ev <= J2_TOL_M_S);
 }
 
 static void test_field_reference(void)
@@ -635,12 +645,13 @@ static void test_field_reference(void)
                           FIELD21_REF_N, 60.0, &ev);
     printf("EGM2008 21x21 LEO, 1 day, dt 60 s, vs Orekit: max |dr| %.3g m, |dv| %.3g m/s\n",
            e, ev);
-    CHECK(e <= 1.0);
+    /* three times the measured 0.60 mm and 6.7e-7 m/s (nadir/prop.h) */
+    CHECK(e <= J2_TOL_M && ev <= J2_TOL_M_S);
     e = against_reference(&cfg, FIELD21_REF_R0_M, FIELD21_REF_V0_M_S, FIELD21_REF_PV,
                           FIELD21_REF_N, 10.0, &ev);
     printf("EGM2008 21x21 LEO, 1 day, dt 10 s, vs Orekit: max |dr| %.3g m, |dv| %.3g m/s\n",
            e, ev);
-    CHECK(e <= 1.0);
+    CHECK(e <= J2_TOL_M && ev <= J2_TOL_M_S);
 }
 
 int main(void)

@@ -15,26 +15,18 @@
  */
 #include <string.h>
 
+#include "fixtures.h"
 #include "harness.h"
 #include "nadir/nadir.h"
 
 static nadir_sc_t sc_diag(double ix, double iy, double iz)
 {
-    nadir_sc_t sc;
-    memset(&sc, 0, sizeof sc);
-    sc.mass_kg = 10.0;
-    sc.inertia_kg_m2[0][0] = ix;
-    sc.inertia_kg_m2[1][1] = iy;
-    sc.inertia_kg_m2[2][2] = iz;
-    return sc;
+    return fx_sc_diag(10.0, ix, iy, iz);
 }
 
 static nadir_time_t epoch(void)
 {
-    nadir_time_t t;
-    uint32_t f = 0;
-    (void)nadir_time_from_utc(60000, 0.0, &t, &f);
-    return t;
+    return fx_utc(60000, 0.0);
 }
 
 static const double R_LEO[3] = {7000e3, 0.0, 0.0};
@@ -45,7 +37,7 @@ static void h_inertial(const nadir_sc_t *sc, const nadir_state_t *s, double h[3]
 {
     double wb[3], hb[3];
     (void)nadir_state_w_body(s, wb);
-    (void)nadir_sc_momentum(sc, wb, s->wheel_speed_rad_s, hb);
+    (void)nadir_body_momentum(sc, wb, s->wheel_speed_rad_s, hb);
     nadir_quat_to_source(s->att[NADIR_FRAME_ICRF].q_frame_body, hb, h);
 }
 
@@ -53,7 +45,7 @@ static double energy(const nadir_sc_t *sc, const nadir_state_t *s)
 {
     double wb[3], e = 0.0;
     (void)nadir_state_w_body(s, wb);
-    (void)nadir_sc_energy(sc, wb, s->wheel_speed_rad_s, &e);
+    (void)nadir_body_energy(sc, wb, s->wheel_speed_rad_s, &e);
     return e;
 }
 
@@ -106,14 +98,17 @@ static void test_axisymmetric_closed_form(void)
     printf("axisymmetric 600 s at 0.45 rad/s, dt 1 s: attitude error %.3g rad,"
            " rate error %.3g rad/s, %u sub-steps per step\n",
            worst, worst_w, (unsigned)s.substeps);
-    CHECK(worst <= 1e-8);
-    CHECK(worst_w <= 1e-10);
+    /* three times the measured 2.7e-11 rad and 9.5e-12 rad/s: classic RK4
+     * on the same sub-steps (9.4e-9 rad, nadir/prop.h) fails this */
+    CHECK(worst <= 8e-11);
+    CHECK(worst_w <= 3e-11);
     CHECK_EQ_INT(s.substeps, 45);
 }
 
+/* tol_h, tol_e: about three times the measured drift of |H| and T */
 static void run_invariants(const char *what, const nadir_sc_t *sc,
                            const double w0[3], const double *speeds,
-                           int motor, double days, double dt)
+                           int motor, double days, double dt, double tol_h, double tol_e)
 {
     nadir_prop_cfg_t cfg;
     nadir_prop_t p;
@@ -157,17 +152,17 @@ static void run_invariants(const char *what, const nadir_sc_t *sc,
         double hb[3], wb[3];
         h_inertial(sc, &s, h);
         (void)nadir_state_w_body(&s, wb);
-        (void)nadir_sc_momentum(sc, wb, s.wheel_speed_rad_s, hb);
+        (void)nadir_body_momentum(sc, wb, s.wheel_speed_rad_s, hb);
         printf("%s: %.2f d, dt %g s: max |dH|/|H| %.3g, |H| drift %.3g,"
                " max |dT|/T %.3g\n", what, days, dt, dh_max,
                fabs(nadir_vec3_norm(h) - nadir_vec3_norm(h0)) / nadir_vec3_norm(h0),
                de_max);
         CHECK(fabs(nadir_vec3_norm(hb) - nadir_vec3_norm(h0)) / nadir_vec3_norm(h0)
-              <= 1e-10);
+              <= tol_h);
     }
-    CHECK(dh_max <= 1e-10);
+    CHECK(dh_max <= tol_h);
     if (!motor) {
-        CHECK(de_max <= 1e-10);
+        CHECK(de_max <= tol_e);
     }
 }
 
@@ -200,15 +195,17 @@ static void test_invariants(void)
     nadir_sc_t sc = sc_asym();
     double w_asym[3] = {0.1, -0.2, 0.15};
     double speeds[4] = {100.0, -50.0, 20.0, 80.0};
-    run_invariants("asymmetric body", &sc, w_asym, NULL, 0, 1.0, 1.0);
+    /* measured: |dH|/|H| 1.7e-11, 2.2e-11, 2.3e-11, 3.5e-11; |dT|/T 1.7e-12,
+     * 2.6e-13 (no motor torque) */
+    run_invariants("asymmetric body", &sc, w_asym, NULL, 0, 1.0, 1.0, 5e-11, 5.2e-12);
     add_wheel(&sc, 1.0, 0.0, 0.0, 0.0, 0.0);
     add_wheel(&sc, 0.0, 1.0, 0.0, 0.0, 0.0);
     add_wheel(&sc, 0.0, 0.0, 1.0, 0.0, 0.0);
     add_wheel(&sc, 1.0, 1.0, 1.0, 0.0, 0.0);
     run_invariants("gyrostat (constant wheel momentum)", &sc, w_asym, speeds,
-                   0, 1.0, 1.0);
+                   0, 1.0, 1.0, 6.6e-11, 8e-13);
     run_invariants("wheels exchanging momentum (motor torques)", &sc, w_asym,
-                   speeds, 1, 1.0, 1.0);
+                   speeds, 1, 1.0, 1.0, 6.9e-11, 0.0);
     {
         size_t n;
         for (n = 0; n < sc.n_wheels; n++) {
@@ -217,7 +214,7 @@ static void test_invariants(void)
         }
     }
     run_invariants("wheels with motor torques and friction", &sc, w_asym,
-                   speeds, 1, 1.0, 1.0);
+                   speeds, 1, 1.0, 1.0, 1.06e-10, 0.0);
 }
 
 /* LVLH from r, v per docs/conventions.md §4; returns q_icrf_lvlh. */
@@ -298,7 +295,7 @@ static void test_gravity_gradient_libration(void)
         printf("gravity-gradient pitch libration: %d zero crossings, %.9g rad/s"
                " (theory %.9g), relative %.3g\n", nc, got, want, got / want - 1.0);
         CHECK(nc >= 20);
-        CHECK_REL(got, want, 1e-3);
+        CHECK_REL(got, want, 7.5e-5);     /* three times the measured 2.5e-5 */
     }
 }
 
@@ -369,7 +366,7 @@ static void test_wheel_limits(void)
     sp[0] = 100.0;
     (void)nadir_state_init(&s, &p, epoch(), R_LEO, V_LEO, q0, w0, sp);
     (void)nadir_state_w_body(&s, w0);
-    (void)nadir_sc_momentum(&sc, w0, s.wheel_speed_rad_s, h0);
+    (void)nadir_body_momentum(&sc, w0, s.wheel_speed_rad_s, h0);
     cmd.wheel_torque_N_m[0] = 0.01;
     CHECK_EQ_INT(nadir_prop_step(&p, &s, NULL, &cmd, 1.0), NADIR_LIMITED);
     CHECK((s.flags & NADIR_FLAG_WHEEL_SPEED_LIMIT) != 0);
@@ -420,8 +417,8 @@ static void test_control_torque(void)
 /* The propagator's torque sums (prop.c, torque only, factors prepared by
  * nadir_prop_init) against the public force-and-torque functions: the
  * state's angular acceleration after one step is I^-1 (tau - w x I w) at
- * the step's end, with tau from nadir_torque_gravity_gradient,
- * nadir_torque_aero and nadir_torque_srp at the final attitude. */
+ * the step's end, with tau from nadir_body_torque_gravity_gradient,
+ * nadir_body_torque_aero and nadir_body_torque_srp at the final attitude. */
 static void test_surface_torques_match(void)
 {
     nadir_sc_t sc = sc_diag(0.2, 0.25, 0.1);
@@ -470,11 +467,11 @@ static void test_surface_torques_match(void)
     nadir_mat3_mul_vec(rm, env.sun_icrf, sb);
     nadir_mat3_mul_vec(rm, s.pos[NADIR_FRAME_ICRF].r_m, rb);
     memcpy(in, sc.inertia_kg_m2, sizeof in);
-    CHECK_EQ_INT(nadir_torque_gravity_gradient(p.gm_central_m3_s2, rb, in, t), NADIR_OK);
+    CHECK_EQ_INT(nadir_body_torque_gravity_gradient(p.gm_central_m3_s2, rb, in, t), NADIR_OK);
     nadir_vec3_axpy(tau, 1.0, t, tau);
-    CHECK_EQ_INT(nadir_torque_aero(&sc, env.density_kg_m3, vb, NULL, t), NADIR_OK);
+    CHECK_EQ_INT(nadir_body_torque_aero(&sc, env.density_kg_m3, vb, NULL, t), NADIR_OK);
     nadir_vec3_axpy(tau, 1.0, t, tau);
-    CHECK_EQ_INT(nadir_torque_srp(&sc, env.solar_flux_W_m2 / NADIR_C_M_S, sb, NULL, t),
+    CHECK_EQ_INT(nadir_body_torque_srp(&sc, env.solar_flux_W_m2 / NADIR_C_M_S, sb, NULL, t),
                  NADIR_OK);
     nadir_vec3_axpy(tau, 1.0, t, tau);
     (void)nadir_state_w_body(&s, wb);
@@ -513,7 +510,7 @@ static void test_two_body_orbit(void)
     nadir_vec3_axpy(s.pos[NADIR_FRAME_ICRF].r_m, -1.0, R_LEO, d);
     printf("circular LEO after one period: %.3g m from the start\n",
            nadir_vec3_norm(d));
-    CHECK_NEAR(nadir_vec3_norm(d), 0.0, 1e-3);
+    CHECK_NEAR(nadir_vec3_norm(d), 0.0, 3e-7);     /* three times the measured 9.5e-8 m */
     CHECK_NEAR(s.pos[NADIR_FRAME_ICRF].a_m_s2[0], -NADIR_GM_EARTH_M3_S2 / (7000e3 * 7000e3),
                1e-9);
 }
@@ -684,6 +681,59 @@ static void test_long_run_epoch(void)
     CHECK(s.t.tt_ns - epoch().tt_ns == INT64_C(10000000000000));
 }
 
+/* nadir_prop_set_torques: unknown bits refused with the propagator
+ * unchanged; toggling the environment-driven torques every step (as
+ * nadir-fsw does while its environment is missing) keeps the orbit's
+ * history: the orbit, bit for bit, that of a run that never toggles, with
+ * no restart of the integrator. */
+static void test_set_torques(void)
+{
+    static nadir_prop_t p, q, p0;
+    nadir_sc_t sc = sc_diag(4.0, 5.0, 3.0);
+    nadir_prop_cfg_t cfg;
+    nadir_state_t s, t;
+    double q0[4] = {0.0, 0.0, 0.0, 1.0}, w0[3] = {0.001, 0.0, 0.0};
+    long k, same = 0, starts = 0;
+    sc.n_surfaces = 1;
+    sc.surfaces[0].area_m2 = 0.5;
+    sc.surfaces[0].normal_body[0] = 1.0;
+    sc.surfaces[0].cp_body_m[1] = 0.1;
+    sc.surfaces[0].cd = 2.2;
+    sc.surfaces[0].rho_spec = 0.1;
+    sc.surfaces[0].rho_diff = 0.2;
+    nadir_prop_cfg_default(&cfg);
+    cfg.gravity = NADIR_GRAVITY_J2;
+    cfg.torques = NADIR_TORQUE_ALL;
+    CHECK_EQ_INT(nadir_prop_init(&p, &sc, &cfg), NADIR_OK);
+    p0 = p;
+    CHECK_EQ_INT(nadir_prop_set_torques(NULL, 0), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_set_torques(&p, NADIR_TORQUE_ALL + 1), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_prop_set_torques(&p, UINT32_MAX), NADIR_EINVAL);
+    CHECK(memcmp(&p, &p0, sizeof p) == 0);
+    q = p;
+    CHECK_EQ_INT(nadir_state_init(&s, &p, epoch(), R_LEO, V_LEO, q0, w0, NULL), NADIR_OK);
+    t = s;
+    for (k = 0; k < 3000; k++) {
+        uint32_t m = (k % 2 == 0) ? NADIR_TORQUE_ALL
+                                  : (NADIR_TORQUE_ALL & ~(NADIR_TORQUE_AERO | NADIR_TORQUE_SRP));
+        CHECK_EQ_INT(nadir_prop_set_torques(&q, m), NADIR_OK);
+        if (nadir_prop_step(&p, &s, NULL, NULL, 0.1) < 0
+            || nadir_prop_step(&q, &t, NULL, NULL, 0.1) < 0) {
+            CHECK(0);
+            return;
+        }
+        starts += (t.flags & NADIR_FLAG_ORBIT_START) != 0;
+        same += memcmp(s.pos[NADIR_FRAME_ICRF].r_m, t.pos[NADIR_FRAME_ICRF].r_m,
+                       sizeof s.pos[NADIR_FRAME_ICRF].r_m) == 0
+                && memcmp(s.pos[NADIR_FRAME_ICRF].v_m_s, t.pos[NADIR_FRAME_ICRF].v_m_s,
+                          sizeof s.pos[NADIR_FRAME_ICRF].v_m_s) == 0;
+    }
+    printf("torques toggled every step for 300 s: orbit equal to the untoggled run, bit for"
+           " bit, at %ld of 3000 steps; %ld integrator start(s)\n", same, starts);
+    CHECK(same == 3000);
+    CHECK(starts == 1);
+}
+
 int main(void)
 {
     test_axisymmetric_closed_form();
@@ -697,5 +747,6 @@ int main(void)
     test_errors();
     test_long_run_epoch();
     test_state_init_aliasing();
+    test_set_torques();
     return HARNESS_DONE();
 }

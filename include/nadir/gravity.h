@@ -28,6 +28,7 @@
 #ifndef NADIR_GRAVITY_H
 #define NADIR_GRAVITY_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -37,6 +38,20 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/**
+ * Working memory of one gravity-field evaluation: three orders of the
+ * recursion (Vbar, Wbar) and the sums, so that the orbit integrator can
+ * run an evaluation a few orders per call (src/core/gravity.c).
+ */
+typedef struct {
+    double v[3][NADIR_MAX_GRAVITY_DEGREE + 2];
+    double w[3][NADIR_MAX_GRAVITY_DEGREE + 2];
+    double x, y, z, rn, xt, yt, zt, rho2, rr;
+    double ax, ay, az, u;
+    int32_t degree, order, m, want_u;
+} nadir_gravity_work_t;
+
 
 #if NADIR_MAX_GRAVITY_DEGREE < 2
 #error "NADIR_MAX_GRAVITY_DEGREE must be at least 2"
@@ -289,14 +304,14 @@ typedef enum {
     NADIR_GFC_EMISSING,      /**< a coefficient up to the requested degree
                                   never appeared (error_n, error_m) */
     NADIR_GFC_ENOHEAD,       /**< the input ended before end_of_head */
-    NADIR_GFC_EDONE,         /**< a line fed after nadir_gfc_finish */
+    NADIR_GFC_EDONE,         /**< a line fed after nadir_gravity_gfc_finish */
     NADIR_GFC_ENUL           /**< a NUL byte in a line */
 } nadir_gfc_error_t;
 
 /**
  * State of one parse, owned by the caller (about the size of one model).
  * The coefficients are gathered here, not in the caller's model, which
- * nadir_gfc_finish writes only when the whole file was good: a failed
+ * nadir_gravity_gfc_finish writes only when the whole file was good: a failed
  * parse never leaves a partial model anywhere the caller uses.
  * Read-only for the caller except for inspection after an error.
  */
@@ -305,8 +320,8 @@ typedef struct {
     int want_degree;              /**< degree and order requested */
     int max_degree;               /**< max_degree of the header, -1 until */
     unsigned long line;           /**< lines fed so far */
-    int in_data;                  /**< 1 after end_of_head */
-    int done;                     /**< 1 after nadir_gfc_finish */
+    bool in_data;                 /**< after end_of_head */
+    bool done;                    /**< after nadir_gravity_gfc_finish */
     unsigned seen_keys;           /**< header keys met (bit mask) */
     nadir_gfc_error_t error;      /**< first error, NADIR_GFC_OK if none */
     nadir_status_t status;        /**< status of that error */
@@ -334,7 +349,7 @@ typedef struct {
  *   F. Barthelmes, C. Foerste, "The ICGEM-format", GFZ Potsdam, 2011
  *   (and its 2023 revision, format icgem2.0, static part).
  */
-nadir_status_t nadir_gfc_begin(nadir_gfc_parser_t *parser, int degree);
+nadir_status_t nadir_gravity_gfc_begin(nadir_gfc_parser_t *parser, int degree);
 
 /**
  * Feed the next line of the file.
@@ -368,7 +383,7 @@ nadir_status_t nadir_gfc_begin(nadir_gfc_parser_t *parser, int degree);
  *   decimal when its digits form an integer below 2^53 and its exponent
  *   (after them) lies within +-22, and within 2 ulp otherwise.
  */
-nadir_status_t nadir_gfc_line(nadir_gfc_parser_t *parser, const char *line,
+nadir_status_t nadir_gravity_gfc_line(nadir_gfc_parser_t *parser, const char *line,
                               size_t len);
 
 /**
@@ -386,7 +401,7 @@ nadir_status_t nadir_gfc_line(nadir_gfc_parser_t *parser, const char *line,
  *                 is missing (EMISSING, with error_n, error_m the first)
  *   NADIR_ERANGE  an error recorded before with that status
  */
-nadir_status_t nadir_gfc_finish(nadir_gfc_parser_t *parser,
+nadir_status_t nadir_gravity_gfc_finish(nadir_gfc_parser_t *parser,
                                 nadir_gravity_model_t *model);
 
 /** Short, static description of a parser error ("duplicate coefficient"). */

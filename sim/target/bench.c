@@ -55,7 +55,7 @@ typedef struct {
 } cfg_t;
 
 static nadir_prop_t g_p;
-static nadir_state_t g_s, g_before;
+static nadir_state_t g_s;
 static uint32_t g_insn[BENCH_STEPS];
 static uint64_t g_overhead;
 static const char *g_board;
@@ -76,25 +76,50 @@ static uint64_t insn_now(void)
     return nadir_bsp_ticks() * NADIR_BSP_INSN_PER_TICK;
 }
 
-static const char *kind_of(const nadir_state_t *before, const nadir_state_t *after)
+/* What kind_of compares of the integrator's memory (in the propagator)
+ * before and after a step: the same marks as bench/bench.c. */
+typedef struct {
+    int64_t q_k, e_k, pre_k;
+    uint32_t q_valid, e_valid, valid, substeps, next_phase, pre_part;
+    int32_t field_m;
+} mark_t;
+
+static mark_t g_before;
+
+static void mark(const nadir_prop_t *p, mark_t *m)
 {
-    if ((after->flags & NADIR_FLAG_ORBIT_START) != 0) {
+    const nadir_orbit_memory_t *o = &p->work.memory;
+    m->q_k = o->q_k;
+    m->e_k = o->e_k;
+    m->pre_k = o->pre_k;
+    m->q_valid = o->q_valid;
+    m->e_valid = o->e_valid;
+    m->valid = o->valid;
+    m->substeps = o->substeps;
+    m->next_phase = o->next_phase;
+    m->pre_part = o->pre_part;
+    m->field_m = p->work.field.m;
+}
+
+static const char *kind_of(const mark_t *before, const nadir_prop_t *p,
+                           const nadir_state_t *after_s)
+{
+    mark_t after;
+    mark(p, &after);
+    if ((after_s->flags & NADIR_FLAG_ORBIT_START) != 0) {
         return "start";
     }
-    if (before->orbit.q_k != after->orbit.q_k || before->orbit.e_k != after->orbit.e_k
-        || before->orbit.q_valid != after->orbit.q_valid
-        || before->orbit.e_valid != after->orbit.e_valid) {
+    if (before->q_k != after.q_k || before->e_k != after.e_k
+        || before->q_valid != after.q_valid || before->e_valid != after.e_valid) {
         return "refresh";
     }
-    if (after->orbit.valid && after->orbit.substeps > 0) {
+    if (after.valid && after.substeps > 0) {
         return "node";
     }
-    if (before->orbit.pend != after->orbit.pend
-        || before->orbit.gwork.m != after->orbit.gwork.m) {
+    if (before->next_phase != after.next_phase || before->field_m != after.field_m) {
         return "ahead";
     }
-    if (before->orbit.pre_part != after->orbit.pre_part
-        || before->orbit.pre_k != after->orbit.pre_k) {
+    if (before->pre_part != after.pre_part || before->pre_k != after.pre_k) {
         return "prepare";
     }
     return "plain";
@@ -128,7 +153,7 @@ static int one_step(const cfg_t *c, const nadir_env_t *env, uint64_t *insn)
     uint64_t t0, t1;
     nadir_status_t st;
     (void)scene_control(&g_p, &g_s, &cmd);
-    g_before = g_s;
+    mark(&g_p, &g_before);
     if (BENCH_ONLY >= 0) {
         bench_mark_begin();
     }
@@ -180,7 +205,7 @@ static int bench_cfg(const cfg_t *c)
         sum += insn;
         if (g_insn[k] > worst) {
             worst = g_insn[k];
-            worst_kind = kind_of(&g_before, &g_s);
+            worst_kind = kind_of(&g_before, &g_p, &g_s);
         }
     }
     qsort(g_insn, BENCH_STEPS, sizeof g_insn[0], cmp_u32);
@@ -214,7 +239,7 @@ static int bench_long(const cfg_t *c)
             printf("FAIL long %s: step %ld\n", c->name, k);
             return -1;
         }
-        kd = kind_of(&g_before, &g_s);
+        kd = kind_of(&g_before, &g_p, &g_s);
         for (i = 0; i < 5; i++) {
             if (strcmp(kd, kinds[i]) == 0) {
                 n[i]++;

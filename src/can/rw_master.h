@@ -58,7 +58,7 @@ extern "C" {
 typedef int (*nadir_can_tx_fn)(void *ctx, const nadir_can_frame_t *f);
 
 /** One wheel's data sheet, for the plausibility checks (defaults: the
- *  wheel of sim/rw_emu, rw_node_default_cfg). */
+ *  wheel of sim/rw_emu, rw_node_cfg_default). */
 typedef struct {
     double max_speed_rad_s;   /**< speed limit (600) */
     double max_torque_N_m;    /**< motor torque limit (5e-3) */
@@ -74,7 +74,7 @@ typedef struct {
  *  older than this many commands counts as never sent. */
 #define NADIR_RW_ECHO_RING 32u
 
-/** Supervision settings (nadir_rw_master_default_cfg gives the defaults
+/** Supervision settings (nadir_rw_master_cfg_default gives the defaults
  *  of docs/rwbus.md). */
 typedef struct {
     uint64_t status_period_ns;    /**< wheels' status period (10 ms) */
@@ -254,7 +254,7 @@ typedef struct {
  *                margins 0.05 / 0.25 / 2, jitter 50 ms, recovery after 10
  *                statuses and 2 heartbeats.
  */
-void nadir_rw_master_default_cfg(nadir_rw_master_cfg_t *cfg);
+void nadir_rw_master_cfg_default(nadir_rw_master_cfg_t *cfg);
 
 /**
  * Start supervising wheels 1..n.

@@ -5,7 +5,7 @@
  * Format: F. Barthelmes, C. Foerste, "The ICGEM-format", GFZ Potsdam 2011
  * (static field part; keys and "gfc" records).  The coefficients are
  * gathered in the parser's own copy of a model and handed over only by a
- * successful nadir_gfc_finish, so a bad file never yields a partial model.
+ * successful nadir_gravity_gfc_finish, so a bad file never yields a partial model.
  */
 #include <math.h>
 #include <stddef.h>
@@ -274,7 +274,7 @@ static void bit_set(uint8_t *bits, int k)
     bits[k / 8] = (uint8_t)(bits[k / 8] | (1u << (k % 8)));
 }
 
-nadir_status_t nadir_gfc_begin(nadir_gfc_parser_t *parser, int degree)
+nadir_status_t nadir_gravity_gfc_begin(nadir_gfc_parser_t *parser, int degree)
 {
     size_t i;
     int k;
@@ -305,8 +305,8 @@ nadir_status_t nadir_gfc_begin(nadir_gfc_parser_t *parser, int degree)
     parser->want_degree = degree;
     parser->max_degree = -1;
     parser->line = 0;
-    parser->in_data = 0;
-    parser->done = 0;
+    parser->in_data = false;
+    parser->done = false;
     parser->seen_keys = 0;
     parser->error = NADIR_GFC_OK;
     parser->status = NADIR_OK;
@@ -366,7 +366,7 @@ static nadir_status_t header_line(nadir_gfc_parser_t *p, const token_t *tok,
             return fail(p, NADIR_GFC_EDEGREE, NADIR_ERANGE, p->want_degree,
                         -1);
         }
-        p->in_data = 1;
+        p->in_data = true;
         return NADIR_OK;
     }
     key = key_bit(&tok[0]);
@@ -480,7 +480,7 @@ static nadir_status_t data_line(nadir_gfc_parser_t *p, const token_t *tok,
     return NADIR_OK;
 }
 
-nadir_status_t nadir_gfc_line(nadir_gfc_parser_t *parser, const char *line,
+nadir_status_t nadir_gravity_gfc_line(nadir_gfc_parser_t *parser, const char *line,
                               size_t len)
 {
     token_t tok[MAX_TOKENS];
@@ -525,7 +525,7 @@ nadir_status_t nadir_gfc_line(nadir_gfc_parser_t *parser, const char *line,
     return data_line(parser, tok, ntok);
 }
 
-nadir_status_t nadir_gfc_finish(nadir_gfc_parser_t *parser,
+nadir_status_t nadir_gravity_gfc_finish(nadir_gfc_parser_t *parser,
                                 nadir_gravity_model_t *model)
 {
     int n, m;
@@ -542,7 +542,7 @@ nadir_status_t nadir_gfc_finish(nadir_gfc_parser_t *parser,
     if (!parser->in_data) {
         return fail(parser, NADIR_GFC_ENOHEAD, NADIR_EINVAL, -1, -1);
     }
-    /* bound: want_degree <= NADIR_MAX_GRAVITY_DEGREE (nadir_gfc_begin) */
+    /* bound: want_degree <= NADIR_MAX_GRAVITY_DEGREE (nadir_gravity_gfc_begin) */
     for (n = 2; n <= parser->want_degree; n++) {
         for (m = 0; m <= n; m++) {
             if (!bit_get(parser->seen, NADIR_GRAVITY_INDEX(n, m))) {
@@ -553,7 +553,7 @@ nadir_status_t nadir_gfc_finish(nadir_gfc_parser_t *parser,
     if (!bit_get(parser->seen, 0)) {
         parser->work.c[0] = 1.0;
     }
-    parser->done = 1;
+    parser->done = true;
     *model = parser->work;
     return NADIR_OK;
 }

@@ -16,7 +16,6 @@
 
 /* y = (q[4], H_I[3], h[NADIR_MAX_WHEELS]) */
 #define NY (7 + NADIR_MAX_WHEELS)
-#define QN_TOL 1e-6
 /* ceil() guard: a step that turns exactly k * 0.01 rad uses k sub-steps,
  * not k + 1 because of rounding in |w| dt. */
 #define SUBSTEP_ROUND_GUARD (1.0 - 1e-12)
@@ -174,7 +173,7 @@ nadir_status_t nadir_prop_init(nadir_prop_t *p, const nadir_sc_t *sc,
     if (st != NADIR_OK) {
         return st;
     }
-    st = nadir_sc_check(sc);
+    st = nadir_body_check(sc);
     if (st != NADIR_OK) {
         return st;
     }
@@ -201,27 +200,45 @@ nadir_status_t nadir_prop_init(nadir_prop_t *p, const nadir_sc_t *sc,
                           ? cfg->field.gm_m3_s2 : cfg->gm_m3_s2;
     p->force_sig = nadir_orbit_force_sig(cfg);
     for (n = 0; n < NADIR_MAX_WHEELS; n++) {
-        p->wheel_inv_j[n] = (n < sc->n_wheels) ? 1.0 / sc->wheels[n].inertia_kg_m2 : 0.0;
+        p->wheel_inv_inertia_per_kg_m2[n] =
+            (n < sc->n_wheels) ? 1.0 / sc->wheels[n].inertia_kg_m2 : 0.0;
     }
     for (n = 0; n < NADIR_MAX_SURFACES; n++) {
-        double *k = p->surf_k[n];
+        double *k = p->surface_coef_m2[n];
         k[0] = k[1] = k[2] = k[3] = 0.0;
-        p->surf_cpxn[n][0] = p->surf_cpxn[n][1] = p->surf_cpxn[n][2] = 0.0;
+        p->surface_cp_cross_normal_m[n][0] = 0.0;
+        p->surface_cp_cross_normal_m[n][1] = 0.0;
+        p->surface_cp_cross_normal_m[n][2] = 0.0;
         if (n < sc->n_surfaces) {
             const nadir_surface_t *f = &sc->surfaces[n];
             k[0] = f->cd * f->area_m2;
             k[1] = f->area_m2 * (1.0 - f->rho_spec);
             k[2] = 2.0 * f->area_m2 * f->rho_spec;
             k[3] = 2.0 * f->area_m2 * f->rho_diff / 3.0;
-            nadir_vec3_cross(f->cp_body_m, f->normal_body, p->surf_cpxn[n]);
+            nadir_vec3_cross(f->cp_body_m, f->normal_body, p->surface_cp_cross_normal_m[n]);
         }
     }
     for (i = 0; i < 3; i++) {
         for (j = 0; j < 3; j++) {
-            p->inertia_rf_kg_m2[i][j] = ip[i][j];
-            p->inertia_rf_inv[i][j] = inv[i][j];
+            p->inertia_reduced_kg_m2[i][j] = ip[i][j];
+            p->inertia_reduced_inv_per_kg_m2[i][j] = inv[i][j];
         }
     }
+    memset(&p->work, 0, sizeof p->work);
+    return NADIR_OK;
+}
+
+nadir_status_t nadir_prop_set_torques(nadir_prop_t *p, uint32_t torques)
+{
+    uint32_t env_bits = NADIR_TORQUE_AERO | NADIR_TORQUE_SRP;
+    if (p == NULL || (torques & ~NADIR_TORQUE_ALL) != 0) {
+        return NADIR_EINVAL;
+    }
+    if (((torques ^ p->cfg.torques) & env_bits) != 0) {
+        /* what the next node's environment holds depends on these */
+        nadir_orbit_forget_next(&p->work);
+    }
+    p->cfg.torques = torques;
     return NADIR_OK;
 }
 
@@ -250,7 +267,7 @@ nadir_status_t nadir_state_init(nadir_state_t *s, const nadir_prop_t *p,
         return NADIR_EINVAL;
     }
     qn = nadir_quat_norm(q_icrf_body);
-    if (fabs(qn - 1.0) > QN_TOL) {
+    if (fabs(qn - 1.0) > NADIR_UNIT_TOL) {
         return NADIR_EINVAL;
     }
     /* the envelope: epoch, position, speed, rate, and each wheel within
@@ -333,7 +350,7 @@ static void orbit_interp(const ctx_t *c, double tau, double r[3])
 static double wheel_rel_speed(const nadir_prop_t *p, size_t n, double h,
                               const double wb[3])
 {
-    return h * p->wheel_inv_j[n] - nadir_vec3_dot(p->sc.wheels[n].axis_body, wb);
+    return h * p->wheel_inv_inertia_per_kg_m2[n] - nadir_vec3_dot(p->sc.wheels[n].axis_body, wb);
 }
 
 static double friction(const nadir_wheel_t *w, double omega)
@@ -386,12 +403,12 @@ static void att_rate(const nadir_prop_t *p, const double y[], double rm[3][3],
     for (n = 0; n < sc->n_wheels; n++) {          /* bound: NADIR_MAX_WHEELS */
         nadir_vec3_axpy(hr, -y[7 + n], sc->wheels[n].axis_body, hr);
     }
-    cmat_vec(p->inertia_rf_inv, hr, wb);
+    cmat_vec(p->inertia_reduced_inv_per_kg_m2, hr, wb);
 }
 
 /* External torque on the body at time tau into the outer step, Body.
- * The surface sums are the torque-only forms of nadir_torque_aero and
- * nadir_torque_srp (nadir/body.h): with c_n = n_n . u for a unit direction
+ * The surface sums are the torque-only forms of nadir_body_torque_aero and
+ * nadir_body_torque_srp (nadir/body.h): with c_n = n_n . u for a unit direction
  * u, summed over the surfaces facing it,
  *   aero: tau = -1/2 rho |v|^2 (sum cd A c_n p_n) x v_hat,
  *   SRP:  tau = -P [(sum A (1 - rs) c_n p_n) x s
@@ -429,7 +446,7 @@ static void ext_torque(const ctx_t *c, double tau, double rm[3][3],
                 const nadir_surface_t *f = &sc->surfaces[n];
                 double ca = nadir_vec3_dot(f->normal_body, vb);
                 if (ca > 0.0) {
-                    nadir_vec3_axpy(aa, p->surf_k[n][0] * ca, f->cp_body_m, aa);
+                    nadir_vec3_axpy(aa, p->surface_coef_m2[n][0] * ca, f->cp_body_m, aa);
                 }
             }
             nadir_vec3_cross(aa, vb, t);
@@ -439,11 +456,12 @@ static void ext_torque(const ctx_t *c, double tau, double rm[3][3],
             nadir_mat3_mul_vec(rm, c->sun, sb);
             for (n = 0; n < sc->n_surfaces; n++) {    /* bound: NADIR_MAX_SURFACES */
                 const nadir_surface_t *f = &sc->surfaces[n];
-                const double *k = p->surf_k[n];
+                const double *k = p->surface_coef_m2[n];
                 double cs = nadir_vec3_dot(f->normal_body, sb);
                 if (cs > 0.0) {
                     nadir_vec3_axpy(as, k[1] * cs, f->cp_body_m, as);
-                    nadir_vec3_axpy(an, cs * (k[2] * cs + k[3]), p->surf_cpxn[n], an);
+                    nadir_vec3_axpy(an, cs * (k[2] * cs + k[3]), p->surface_cp_cross_normal_m[n],
+                                    an);
                 }
             }
             nadir_vec3_cross(as, sb, t);
@@ -509,7 +527,7 @@ static void att_accel(const ctx_t *c, double tau, const double y[],
     }
     nadir_vec3_cross(wb, hb, wxh);
     nadir_vec3_axpy(rhs, -1.0, wxh, rhs);
-    cmat_vec(c->p->inertia_rf_inv, rhs, wdot);
+    cmat_vec(c->p->inertia_reduced_inv_per_kg_m2, rhs, wdot);
 }
 
 NADIR_NOINLINE static void att_substep(const ctx_t *c, double tau0, double y[],
@@ -583,7 +601,7 @@ static nadir_status_t check_call(const nadir_prop_t *p, const nadir_state_t *s, 
     if (st != NADIR_OK) {
         return st;
     }
-    if (!(fabs(nadir_quat_norm(as->q_frame_body) - 1.0) <= QN_TOL)) {
+    if (!(fabs(nadir_quat_norm(as->q_frame_body) - 1.0) <= NADIR_UNIT_TOL)) {
         return NADIR_EINVAL;
     }
     if (!norm_within(as->w_rad_s, NADIR_MAX_RATE_RAD_S)) {
@@ -689,14 +707,14 @@ static void env_setup(const nadir_prop_t *p, const nadir_env_t *env, step_env_t 
  * the Sun's direction from the object, the flux at its distance and the
  * illuminated fraction (conical Earth shadow). */
 NADIR_NOINLINE static nadir_status_t env_from_models(const nadir_prop_t *p,
-                                                     nadir_orbit_mem_t *mem, nadir_time_t t,
+                                                     nadir_orbit_work_t *w, nadir_time_t t,
                                                      const double r[3], const double v[3],
                                                      step_env_t *c, uint32_t *flags)
 {
-    nadir_orbit_envpt_t e;
+    nadir_orbit_torque_env_t e;
     double d[3], wxr[3], flux = 0.0, nu = 0.0;
     int want_rho = (p->cfg.torques & NADIR_TORQUE_AERO) != 0;
-    nadir_status_t st = nadir_orbit_env(p, mem, t, r, want_rho, &e, flags);
+    nadir_status_t st = nadir_orbit_env(p, w, t, r, want_rho, &e, flags);
     if (st != NADIR_OK) {
         return st;
     }
@@ -784,7 +802,7 @@ NADIR_NOINLINE static nadir_status_t attitude_step(const nadir_prop_t *p, nadir_
     {
         /* H_I = R^T (I' w_B + sum h_n a_n) */
         double hb[3];
-        cmat_vec(p->inertia_rf_kg_m2, wb, hb);
+        cmat_vec(p->inertia_reduced_kg_m2, wb, hb);
         for (n = 0; n < nw; n++) {                /* bound: NADIR_MAX_WHEELS */
             const nadir_wheel_t *w = &p->sc.wheels[n];
             y[7 + n] = w->inertia_kg_m2
@@ -861,7 +879,7 @@ NADIR_NOINLINE static nadir_status_t attitude_step(const nadir_prop_t *p, nadir_
     return NADIR_OK;
 }
 
-nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
+nadir_status_t nadir_prop_step(nadir_prop_t *p, nadir_state_t *s,
                                const nadir_env_t *env, const nadir_cmd_t *cmd,
                                double dt_s)
 {
@@ -869,9 +887,10 @@ nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
      * attitude's path (its Runge-Kutta stages) are separate calls, so the
      * worst-case stack is the deeper of the two, not their sum. */
     step_env_t ev;
+    nadir_orbit_ctx_t oc;
     double dt, r1[3], v1[3], a1[3];
     nadir_time_t t1;
-    uint32_t flags = 0;
+    uint32_t flags = 0, nodes = 0;
     nadir_status_t st;
     int32_t day;
     double sec;
@@ -900,39 +919,38 @@ nadir_status_t nadir_prop_step(const nadir_prop_t *p, nadir_state_t *s,
 
     /* ---- the environment of the step ---- */
     env_setup(p, env, &ev);
-    /* From here on the orbit integrator works on the state's own memory
-     * (no copy of it on the stack).  If a model fails, the physical state is
-     * untouched and the integrator's history is marked for a restart; its
-     * caches hold values of fixed grid epochs and stay correct. */
+    /* From here on the step is a transaction on the integrator's memory
+     * (orbit_impl.h): what it changes before the end is saved first and
+     * put back if the step is refused, so that a refused step leaves the
+     * state and the propagator as they were. */
+    nadir_orbit_begin(&p->work);
     if (env == NULL && (p->cfg.torques & (NADIR_TORQUE_AERO | NADIR_TORQUE_SRP)) != 0) {
-        st = env_from_models(p, &s->orbit, s->t, s->pos[NADIR_FRAME_ICRF].r_m,
+        st = env_from_models(p, &p->work, s->t, s->pos[NADIR_FRAME_ICRF].r_m,
                              s->pos[NADIR_FRAME_ICRF].v_m_s, &ev, &flags);
-        if (st != NADIR_OK) {
-            s->orbit.valid = 0;
-            return st;
-        }
     }
     /* ---- the orbit over the step ---- */
-    st = nadir_orbit_advance(p, &s->orbit, s->t, s->pos[NADIR_FRAME_ICRF].r_m,
-                             s->pos[NADIR_FRAME_ICRF].v_m_s, dt, r1, v1, a1, &flags);
+    if (st == NADIR_OK) {
+        st = nadir_orbit_advance(p, &p->work, &oc, s->t, s->pos[NADIR_FRAME_ICRF].r_m,
+                                 s->pos[NADIR_FRAME_ICRF].v_m_s, dt, r1, v1, a1, &nodes,
+                                 &flags);
+    }
     if (st == NADIR_OK && (check_pv(p, r1, v1) != NADIR_OK
                            || !isfinite(a1[0] + a1[1] + a1[2]))) {
         st = NADIR_ERESULT;     /* the orbit left the envelope */
     }
-    if (st != NADIR_OK) {
-        s->orbit.valid = 0;
-        return st;
-    }
     /* ---- COSMOS's three steps for the attitude, and the write-back ---- */
-    st = attitude_step(p, s, &ev, cmd, dt, t1, r1, v1, a1, flags);
+    if (st == NADIR_OK) {
+        st = attitude_step(p, s, &ev, cmd, dt, t1, r1, v1, a1, flags);
+    }
     if (st != NADIR_OK) {
-        s->orbit.valid = 0;     /* its history ran ahead of the state */
+        nadir_orbit_rollback(&p->work);
         return st;
     }
+    nadir_orbit_commit(p, &p->work, &oc, t1, r1, v1, nodes);
     return ((s->flags & NADIR_FLAGS_LIMITS) != 0) ? NADIR_LIMITED : NADIR_OK;
 }
 
-nadir_status_t nadir_prop_start(const nadir_prop_t *p, nadir_state_t *s, double dt_s)
+nadir_status_t nadir_prop_start(nadir_prop_t *p, const nadir_state_t *s, double dt_s)
 {
     double dt;
     nadir_time_t t1;
@@ -945,10 +963,11 @@ nadir_status_t nadir_prop_start(const nadir_prop_t *p, nadir_state_t *s, double 
     if (st != NADIR_OK) {
         return st;
     }
-    st = nadir_orbit_start(p, &s->orbit, s->t, s->pos[NADIR_FRAME_ICRF].r_m,
+    nadir_orbit_begin(&p->work);
+    st = nadir_orbit_start(p, &p->work, s->t, s->pos[NADIR_FRAME_ICRF].r_m,
                            s->pos[NADIR_FRAME_ICRF].v_m_s, dt, &flags);
     if (st != NADIR_OK) {
-        s->orbit.valid = 0;
+        nadir_orbit_rollback(&p->work);
     }
     return st;
 }

@@ -73,7 +73,7 @@ int fsw_wheels_open(fsw_wheels_t *w, const char *spec, const nadir_sc_t *sc)
          * temperature ranges are not in the scenario: the driver's
          * defaults (rw_master.h) */
         nadir_rw_master_cfg_t cfg;
-        nadir_rw_master_default_cfg(&cfg);
+        nadir_rw_master_cfg_default(&cfg);
         for (i = 0; i < w->n; i++) {
             cfg.sheet[i].max_speed_rad_s = sc->wheels[i].max_speed_rad_s;
             cfg.sheet[i].max_torque_N_m = sc->wheels[i].max_torque_N_m;
