@@ -90,14 +90,16 @@ fi
 # --- the run's key: private while it runs, in no argv, gone after it ---
 # (nadir-sil runs in its own process group here, so that SIGINT reaches
 # it as from a terminal; every pid is one this script started)
-keys_before=$(ls -d /tmp/nadir-sil-key-* 2>/dev/null | wc -l); hex=no-key-seen
-setsid "$b/bin/nadir-sil" sim/scenarios/sil_default.scn -o "$tmp/krun" --realtime \
+# (its own TMPDIR: other runs on the machine make key directories of their own)
+mkdir -m 700 "$tmp/keys"
+keys_before=$(ls -d "$tmp/keys"/nadir-sil-key-* 2>/dev/null | wc -l); hex=no-key-seen
+TMPDIR="$tmp/keys" setsid "$b/bin/nadir-sil" sim/scenarios/sil_default.scn -o "$tmp/krun" --realtime \
     --duration 60 >"$tmp/krun.out" 2>&1 &
 spid=$!
 i=0; kdir=
 while [ $i -lt 100 ] && [ -z "$kdir" ]; do
     sleep 0.05; i=$((i + 1))
-    kdir=$(ls -d /tmp/nadir-sil-key-* 2>/dev/null | head -n 1)
+    kdir=$(ls -d "$tmp/keys"/nadir-sil-key-* 2>/dev/null | head -n 1)
 done
 sleep 0.5
 if [ -n "$kdir" ] && [ -f "$kdir/cmd.key" ]; then
@@ -120,7 +122,7 @@ fi
 kill -INT -- -"$spid" 2>/dev/null
 wait "$spid" 2>/dev/null
 sleep 0.2
-keys_after=$(ls -d /tmp/nadir-sil-key-* 2>/dev/null | wc -l)
+keys_after=$(ls -d "$tmp/keys"/nadir-sil-key-* 2>/dev/null | wc -l)
 check '[ "$keys_after" -le "$keys_before" ] && [ ! -e "$kdir" ]' "key left after SIGINT: $kdir"
 grep -q "$hex" "$tmp/krun.out" 2>/dev/null && no "the key appears in nadir-sil's output" || ok
 # and after a normal end (the 600 s run above): none left

@@ -54,8 +54,8 @@ static sil_cfg_t g_cfg;
 static fsw_t g_fsw;
 
 /* the run's key: its directory and file, removed at the end or on a signal */
-static char g_key_dir[64];
-static char g_key_path[96];
+static char g_key_dir[512];
+static char g_key_path[528];
 static volatile sig_atomic_t g_key_made;
 
 static void key_remove(void)
@@ -80,7 +80,18 @@ static void on_signal(int sig)
 static int key_make(void)
 {
     struct sigaction sa;
-    memcpy(g_key_dir, "/tmp/nadir-sil-key-XXXXXX", sizeof "/tmp/nadir-sil-key-XXXXXX");
+    /* under $TMPDIR when it names a directory by an absolute path (as
+     * mktemp does), else /tmp; mkdtemp makes it 0700 */
+    const char *tmp = getenv("TMPDIR");
+    int n;
+    if (tmp == NULL || tmp[0] != '/') {
+        tmp = "/tmp";
+    }
+    n = snprintf(g_key_dir, sizeof g_key_dir, "%s/nadir-sil-key-XXXXXX", tmp);
+    if (n < 0 || (size_t)n >= sizeof g_key_dir) {
+        fprintf(stderr, "nadir-sil: TMPDIR is too long for the key directory\n");
+        return -1;
+    }
     if (mkdtemp(g_key_dir) == NULL) {
         fprintf(stderr, "nadir-sil: cannot make a key directory: %s\n", strerror(errno));
         return -1;
