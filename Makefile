@@ -33,10 +33,19 @@ WARN := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow \
 DEPFLAGS := -MMD -MP
 NADIR_CFLAGS := $(WARN) $(CFLAGS) $(DEPFLAGS) -Iinclude
 
+# One library per layer; a layer's compile line has the -I of the layers
+# below it and its own, nothing else (tools/check-deps.sh checks the
+# includes and the archives against the same graph):
+#   core (include/) <- {scenario, wheel, rwbus, clock}
+#                   <- {cli, can, lcm} <- fsw <- sim
 CORE_SRC := $(sort $(wildcard src/core/*.c))
 CORE_OBJ := $(CORE_SRC:src/core/%.c=$(B)/obj/core/%.o)
+SCN_SRC  := $(sort $(wildcard src/scenario/*.c))
+SCN_OBJ  := $(SCN_SRC:src/scenario/%.c=$(B)/obj/scenario/%.o)
+SCN_INC  := -Isrc/scenario
 CLI_SRC  := $(sort $(filter-out src/cli/main.c,$(wildcard src/cli/*.c)))
 CLI_OBJ  := $(CLI_SRC:src/cli/%.c=$(B)/obj/cli/%.o)
+CLI_INC  := $(SCN_INC) -Isrc/cli
 TEST_SRC := $(sort $(wildcard tests/test_*.c))
 TEST_BIN := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 
@@ -54,34 +63,39 @@ RUN_TARGET := run-demo
 -include $(sort $(wildcard mk/*.mk))
 
 .PHONY: all help test check stack run run-demo deps install clean
-all: $(B)/libnadir.a $(B)/bin/nadir $(B)/examples/propagate $(ALL_EXTRA)
+all: $(B)/libnadir.a $(B)/libnadir_scenario.a $(B)/libnadir_cli.a $(B)/bin/nadir $(B)/examples/propagate $(ALL_EXTRA)
 
 $(B)/obj/core/%.o: src/core/%.c $(wildcard include/nadir/*.h) | $(B)/obj/core
 	$(CC) $(NADIR_CFLAGS) -fstack-usage -c $< -o $@
-$(B)/obj/cli/%.o: src/cli/%.c $(wildcard include/nadir/*.h src/cli/*.h) | $(B)/obj/cli
-	$(CC) $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/cli -c $< -o $@
+$(B)/obj/scenario/%.o: src/scenario/%.c $(wildcard include/nadir/*.h src/scenario/*.h) | $(B)/obj/scenario
+	$(CC) $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L $(SCN_INC) -c $< -o $@
+$(B)/obj/cli/%.o: src/cli/%.c $(wildcard include/nadir/*.h src/scenario/*.h src/cli/*.h) | $(B)/obj/cli
+	$(CC) $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L $(CLI_INC) -c $< -o $@
 
 $(B)/libnadir.a: $(CORE_OBJ)
+	rm -f $@
+	$(AR) rcs $@ $^
+$(B)/libnadir_scenario.a: $(SCN_OBJ)
 	rm -f $@
 	$(AR) rcs $@ $^
 $(B)/libnadir_cli.a: $(CLI_OBJ)
 	rm -f $@
 	$(AR) rcs $@ $^
 
-$(B)/bin/nadir: src/cli/main.c $(B)/libnadir_cli.a $(B)/libnadir.a | $(B)/bin
-	$(CC) $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/cli $< \
-	    $(B)/libnadir_cli.a $(B)/libnadir.a $(LDFLAGS) -lm -o $@
+$(B)/bin/nadir: src/cli/main.c $(B)/libnadir_cli.a $(B)/libnadir_scenario.a $(B)/libnadir.a | $(B)/bin
+	$(CC) $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L $(CLI_INC) $< \
+	    $(B)/libnadir_cli.a $(B)/libnadir_scenario.a $(B)/libnadir.a $(LDFLAGS) -lm -o $@
 
 # the README's library example, as a user builds it: the public headers
 # and libnadir.a only (tests/test_example.sh runs it)
 $(B)/examples/%: examples/%.c $(B)/libnadir.a | $(B)/examples
 	$(CC) $(NADIR_CFLAGS) $< $(B)/libnadir.a $(LDFLAGS) -lm -o $@
 
-$(B)/tests/%: tests/%.c tests/harness.h $(B)/libnadir_cli.a $(B)/libnadir.a | $(B)/tests
-	$(CC) $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/cli -Itests $< \
-	    $(B)/libnadir_cli.a $(B)/libnadir.a $(LDFLAGS) -lm -o $@
+$(B)/tests/%: tests/%.c tests/harness.h $(B)/libnadir_scenario.a $(B)/libnadir.a | $(B)/tests
+	$(CC) $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L $(SCN_INC) -Itests $< \
+	    $(B)/libnadir_scenario.a $(B)/libnadir.a $(LDFLAGS) -lm -o $@
 
-$(B)/obj/core $(B)/obj/cli $(B)/bin $(B)/tests $(B)/examples:
+$(B)/obj/core $(B)/obj/scenario $(B)/obj/cli $(B)/bin $(B)/tests $(B)/examples:
 	mkdir -p $@
 
 # The "make TARGET" lines of the header comments of this file and mk/*.mk

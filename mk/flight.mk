@@ -51,7 +51,8 @@ FL_CORE_TNAMES := $(FL_CORE_TESTS:tests/%.c=%)
 FL_CLI_SH := $(wildcard tests/test_cli*.sh)
 # Our C code for cppcheck: the core, the CLI and, when they are there, the
 # LCM bridge, the flight module, the CAN bus and the simulators.
-FL_OUR_DIRS := $(wildcard src/core src/cli src/lcm src/fsw src/can sim/rw_emu sim/ctrl sim/run)
+FL_OUR_DIRS := $(wildcard src/core src/scenario src/cli src/clock src/rwbus src/lcm src/fsw src/can \
+                 sim/rw_emu sim/ctrl sim/run)
 
 # A nested make (a sanitizer or cross build of the same tree) adds nothing.
 ifeq ($(FL_NESTED),)
@@ -159,23 +160,23 @@ FL_FZ_CORE := $(CORE_SRC:src/core/%.c=$(FL_FZ)/obj/core/%.o)
 $(FL_FZ)/obj/core/%.o: src/core/%.c $(wildcard include/nadir/*.h src/core/*.h)
 	@mkdir -p $(@D)
 	$(CLANG) $(FL_FZ_CFLAGS:-fsanitize=fuzzer,%=-fsanitize=fuzzer-no-link,%) $(DEPFLAGS) -c $< -o $@
-$(FL_FZ)/obj/cli/%.o: src/cli/%.c $(wildcard include/nadir/*.h src/cli/*.h)
+$(FL_FZ)/obj/scenario/%.o: src/scenario/%.c $(wildcard include/nadir/*.h src/scenario/*.h)
 	@mkdir -p $(@D)
 	$(CLANG) $(FL_FZ_CFLAGS:-fsanitize=fuzzer,%=-fsanitize=fuzzer-no-link,%) \
-	    -D_POSIX_C_SOURCE=200809L -Isrc/cli $(DEPFLAGS) -c $< -o $@
+	    -D_POSIX_C_SOURCE=200809L -Isrc/scenario $(DEPFLAGS) -c $< -o $@
 FL_FUZZERS := $(FL_FZ)/fuzz_scenario $(FL_FZ)/fuzz_gfc
-$(FL_FZ)/fuzz_scenario: tests/fuzz/fuzz_scenario.c $(FL_FZ_CORE) $(CLI_SRC:src/cli/%.c=$(FL_FZ)/obj/cli/%.o)
-	$(CLANG) $(FL_FZ_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/cli \
+$(FL_FZ)/fuzz_scenario: tests/fuzz/fuzz_scenario.c $(FL_FZ_CORE) $(SCN_SRC:src/scenario/%.c=$(FL_FZ)/obj/scenario/%.o)
+	$(CLANG) $(FL_FZ_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/scenario \
 	    -DFUZZ_DATA_DIR='"$(CURDIR)/tests/data/gravity"' $^ -lm -o $@
 $(FL_FZ)/fuzz_gfc: tests/fuzz/fuzz_gfc.c $(FL_FZ_CORE)
 	$(CLANG) $(FL_FZ_CFLAGS) $^ -lm -o $@
 # the CAN codec and master, once they are there
-ifneq ($(wildcard src/can/rwbus.c src/can/rw_master.c),)
+ifneq ($(wildcard src/rwbus/rwbus.c src/can/rw_master.c),)
 FL_FUZZERS += $(FL_FZ)/fuzz_can
-$(FL_FZ)/fuzz_can: tests/fuzz/fuzz_can.c src/can/rwbus.c src/can/rw_master.c \
-                   $(wildcard src/can/*.h src/fsw/wheel_if.h include/nadir/*.h)
+$(FL_FZ)/fuzz_can: tests/fuzz/fuzz_can.c src/rwbus/rwbus.c src/can/rw_master.c \
+                   $(wildcard src/rwbus/*.h src/can/*.h src/wheel/*.h include/nadir/*.h)
 	@mkdir -p $(@D)
-	$(CLANG) $(FL_FZ_CFLAGS) -D_DEFAULT_SOURCE -Isrc -Isrc/can -Isrc/fsw \
+	$(CLANG) $(FL_FZ_CFLAGS) -D_DEFAULT_SOURCE -Isrc/wheel -Isrc/rwbus -Isrc/can \
 	    $(filter %.c,$^) -lm -o $@
 endif
 # the LCM command check, once it and lcm-gen are there: lcm-gen's C as
@@ -194,10 +195,10 @@ $(FL_FZ)/obj/lcmgen/%.o: $(FL_LCMGEN_STAMP)
 	$(CLANG) -std=gnu99 -w -O1 -g -fsanitize=fuzzer-no-link,address,undefined \
 	    $$(pkg-config --cflags lcm) $(DEPFLAGS) -c $(FL_LCMGEN_C)/$*.c -o $@
 $(FL_FZ)/obj/lcm/cmd_check.o: src/lcm/cmd_check.c $(FL_LCMGEN_STAMP) \
-                              $(wildcard src/lcm/*.h src/fsw/*.h include/nadir/*.h)
+                              $(wildcard src/lcm/*.h src/wheel/*.h include/nadir/*.h)
 	@mkdir -p $(@D)
 	$(CLANG) $(FL_FZ_CFLAGS:-fsanitize=fuzzer,%=-fsanitize=fuzzer-no-link,%) \
-	    -D_POSIX_C_SOURCE=200809L -Isrc/lcm -Isrc/fsw -Isrc/cli -isystem $(FL_LCMGEN_C) \
+	    -D_POSIX_C_SOURCE=200809L -Isrc/wheel -Isrc/lcm -isystem $(FL_LCMGEN_C) \
 	    $$(pkg-config --cflags lcm) $(DEPFLAGS) -c $< -o $@
 $(FL_FZ)/obj/lcm/cmd_auth.o: src/lcm/cmd_auth.c $(FL_LCMGEN_STAMP) $(wildcard src/lcm/*.h)
 	@mkdir -p $(@D)
@@ -205,7 +206,7 @@ $(FL_FZ)/obj/lcm/cmd_auth.o: src/lcm/cmd_auth.c $(FL_LCMGEN_STAMP) $(wildcard sr
 	    -D_POSIX_C_SOURCE=200809L -Isrc/lcm -isystem $(FL_LCMGEN_C) $(DEPFLAGS) -c $< -o $@
 $(FL_FZ)/fuzz_lcm_cmd: tests/fuzz/fuzz_lcm_cmd.c $(FL_FZ)/obj/lcm/cmd_check.o \
                        $(FL_FZ)/obj/lcm/cmd_auth.o $(FL_FZ_LCMGEN)
-	$(CLANG) $(FL_FZ_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/lcm -Isrc/fsw -Isrc/cli \
+	$(CLANG) $(FL_FZ_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/wheel -Isrc/lcm \
 	    -isystem $(FL_LCMGEN_C) $$(pkg-config --cflags lcm) $^ -lsodium -lm -o $@
 endif
 $(FL)/t/fuzz-smoke: $(FL_FUZZERS) FORCE
@@ -216,9 +217,9 @@ fuzz: $(FL_FUZZERS)
 fuzz-seeds: $(FL_LCMGEN_STAMP)
 	@mkdir -p $(FL_FZ) tests/fuzz/corpus/can tests/fuzz/corpus/lcm_cmd
 	$(CC) -std=gnu99 -w -O1 -c $(FL_LCMGEN_C)/nadir_wheel_command_t.c -o $(FL_FZ)/seed_wct.o
-	$(CC) $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc -Isrc/can -Isrc/lcm -Isrc/fsw \
+	$(CC) $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/wheel -Isrc/rwbus -Isrc/lcm \
 	    -isystem $(FL_LCMGEN_C) $$(pkg-config --cflags lcm) tests/fuzz/make_seeds.c \
-	    src/can/rwbus.c $(FL_FZ)/seed_wct.o -lm -o $(FL_FZ)/make_seeds
+	    src/rwbus/rwbus.c $(FL_FZ)/seed_wct.o -lm -o $(FL_FZ)/make_seeds
 	$(FL_FZ)/make_seeds tests/fuzz/corpus/can tests/fuzz/corpus/lcm_cmd
 
 # ---- 6. soak -------------------------------------------------------------

@@ -31,20 +31,30 @@ LCM_HAVE := $(shell pkg-config --exists lcm 2>/dev/null && command -v lcm-gen >/
 
 # generated C: its own flags (lcm-gen 1.3.1 output trips -Wpedantic etc.)
 LCMGEN_CFLAGS := -std=gnu99 $(CFLAGS) $(DEPFLAGS) -w $(LCM_PKG_CFLAGS)
-# ours: the project's warning set, POSIX, generated headers as system headers
-LCM_OWN_CFLAGS := $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/cli -Isrc/lcm \
-                  -Isrc/fsw -Isrc/can -Isim/ctrl -Isim/run -isystem $(LCMGEN_C) $(LCM_PKG_CFLAGS)
-LCM_OWN_HDR := $(wildcard include/nadir/*.h src/cli/*.h src/lcm/*.h src/fsw/*.h \
-                 src/can/*.h sim/ctrl/*.h sim/run/*.h)
+# ours: the project's warning set, POSIX, generated headers as system
+# headers, and per layer (the Makefile's graph) the -I of the layers below
+LCM_BASE_CFLAGS := $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L -isystem $(LCMGEN_C) $(LCM_PKG_CFLAGS)
+CLOCK_INC := -Isrc/clock
+LCM_INC   := -Isrc/wheel -Isrc/lcm
+FSW_INC   := $(SCN_INC) -Isrc/wheel -Isrc/rwbus -Isrc/can -Isrc/lcm $(CLOCK_INC) -Isrc/fsw
+SIM_INC   := $(FSW_INC) -Isim/ctrl -Isim/run
+CLOCK_CFLAGS := $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L $(CLOCK_INC)
+LCM_OWN_CFLAGS := $(LCM_BASE_CFLAGS) $(LCM_INC)
+FSW_CFLAGS := $(LCM_BASE_CFLAGS) $(FSW_INC)
+SIM_CFLAGS := $(LCM_BASE_CFLAGS) $(SIM_INC)
+LCM_OWN_HDR := $(wildcard include/nadir/*.h src/scenario/*.h src/wheel/*.h src/rwbus/*.h \
+                 src/can/*.h src/lcm/*.h src/clock/*.h src/fsw/*.h sim/ctrl/*.h sim/run/*.h)
 
-LCM_LIB_SRC := $(sort $(wildcard src/lcm/*.c) \
-                 $(filter-out src/fsw/main.c,$(wildcard src/fsw/*.c)) \
-                 $(filter-out sim/ctrl/main.c,$(wildcard sim/ctrl/*.c)) \
-                 $(filter-out sim/run/sil.c sim/run/report_main.c,$(wildcard sim/run/*.c)))
-LCM_LIB_OBJ := $(patsubst %.c,$(B)/obj/lcm/%.o,$(LCM_LIB_SRC))
-# the wheel-bus driver (mk/can.mk) is the fsw's can:IFACE backend
-LCM_LIBS := $(B)/libnadir_fsw.a $(B)/liblcmtypes.a $(B)/libnadir_cli.a \
-            $(B)/libnadir_can.a $(B)/libnadir.a
+CLOCK_OBJ := $(patsubst src/clock/%.c,$(B)/obj/clock/%.o,$(wildcard src/clock/*.c))
+LCM_LIB_OBJ := $(patsubst src/lcm/%.c,$(B)/obj/lcm/%.o,$(wildcard src/lcm/*.c))
+FSW_LIB_OBJ := $(patsubst src/fsw/%.c,$(B)/obj/fsw/%.o,$(filter-out src/fsw/main.c,$(wildcard src/fsw/*.c)))
+SIM_LIB_OBJ := $(B)/obj/sim/ctrl/ctrl.o $(B)/obj/sim/run/report.o
+# below fsw: the lcm bridge, the wheel-bus driver (the fsw's can:IFACE
+# backend), the scenario parser (sil_cfg_load), the clocks, the core
+FSW_LIBS := $(B)/libnadir_fsw.a $(B)/libnadir_lcm.a $(B)/liblcmtypes.a $(B)/libnadir_can.a \
+            $(B)/libnadir_rwbus.a $(B)/libnadir_scenario.a $(B)/libnadir_clock.a $(B)/libnadir.a
+SIM_LIBS := $(B)/libnadir_sim.a $(FSW_LIBS)
+LCM_LIBS := $(SIM_LIBS)
 LCM_LDLIBS := $(LCM_PKG_LIBS) -lsodium -lm
 
 LCM_BINS := $(B)/bin/nadir-fsw $(B)/bin/nadir-ctrl $(B)/bin/nadir-sil \
@@ -56,7 +66,8 @@ LCM_TEST_SRC := $(sort $(wildcard tests/test_lcm*.c tests/test_fsw*.c))
 LCM_TEST_BIN := $(LCM_TEST_SRC:tests/%.c=$(B)/tests/%)
 
 ifeq ($(LCM_HAVE),yes)
-ALL_EXTRA += $(LCM_BINS) $(NADIR_TYPES_JAR) $(NADIR_TOOLS_JAR)
+ALL_EXTRA += $(B)/libnadir_clock.a $(B)/libnadir_lcm.a $(B)/libnadir_fsw.a $(B)/libnadir_sim.a \
+             $(LCM_BINS) $(NADIR_TYPES_JAR) $(NADIR_TOOLS_JAR)
 endif
 DEPS_SETS += lcm
 RUN_TARGET := run-sil
@@ -78,26 +89,48 @@ $(B)/liblcmtypes.a: $(LCMGEN_OBJ)
 	rm -f $@
 	$(AR) rcs $@ $^
 
-$(B)/obj/lcm/%.o: %.c $(LCM_OWN_HDR) $(LCMGEN_STAMP)
+$(B)/obj/clock/%.o: src/clock/%.c $(wildcard src/clock/*.h)
+	@mkdir -p $(@D)
+	$(CC) $(CLOCK_CFLAGS) -c $< -o $@
+$(B)/obj/lcm/%.o: src/lcm/%.c $(LCM_OWN_HDR) $(LCMGEN_STAMP)
 	@mkdir -p $(@D)
 	$(CC) $(LCM_OWN_CFLAGS) -c $< -o $@
+$(B)/obj/fsw/%.o: src/fsw/%.c $(LCM_OWN_HDR) $(LCMGEN_STAMP)
+	@mkdir -p $(@D)
+	$(CC) $(FSW_CFLAGS) -c $< -o $@
+$(B)/obj/sim/ctrl/%.o: sim/ctrl/%.c $(LCM_OWN_HDR) $(LCMGEN_STAMP)
+	@mkdir -p $(@D)
+	$(CC) $(SIM_CFLAGS) -c $< -o $@
+$(B)/obj/sim/run/%.o: sim/run/%.c $(LCM_OWN_HDR) $(LCMGEN_STAMP)
+	@mkdir -p $(@D)
+	$(CC) $(SIM_CFLAGS) -c $< -o $@
 
-$(B)/libnadir_fsw.a: $(LCM_LIB_OBJ)
+$(B)/libnadir_clock.a: $(CLOCK_OBJ)
+	rm -f $@
+	$(AR) rcs $@ $^
+$(B)/libnadir_lcm.a: $(LCM_LIB_OBJ)
+	rm -f $@
+	$(AR) rcs $@ $^
+$(B)/libnadir_fsw.a: $(FSW_LIB_OBJ)
+	rm -f $@
+	$(AR) rcs $@ $^
+$(B)/libnadir_sim.a: $(SIM_LIB_OBJ)
 	rm -f $@
 	$(AR) rcs $@ $^
 
-$(B)/bin/nadir-fsw: src/fsw/main.c $(LCM_OWN_HDR) $(LCM_LIBS) | $(B)/bin
-	$(CC) $(LCM_OWN_CFLAGS) $< $(LCM_LIBS) $(LDFLAGS) $(LCM_LDLIBS) -o $@
-$(B)/bin/nadir-ctrl: sim/ctrl/main.c $(LCM_OWN_HDR) $(LCM_LIBS) | $(B)/bin
-	$(CC) $(LCM_OWN_CFLAGS) $< $(LCM_LIBS) $(LDFLAGS) $(LCM_LDLIBS) -o $@
-$(B)/bin/nadir-sil: sim/run/sil.c $(LCM_OWN_HDR) $(LCM_LIBS) | $(B)/bin
-	$(CC) $(LCM_OWN_CFLAGS) $< $(LCM_LIBS) $(LDFLAGS) $(LCM_LDLIBS) -o $@
-$(B)/bin/nadir-sil-report: sim/run/report_main.c $(LCM_OWN_HDR) $(LCM_LIBS) | $(B)/bin
-	$(CC) $(LCM_OWN_CFLAGS) $< $(LCM_LIBS) $(LDFLAGS) $(LCM_LDLIBS) -o $@
+$(B)/bin/nadir-fsw: src/fsw/main.c $(LCM_OWN_HDR) $(FSW_LIBS) | $(B)/bin
+	$(CC) $(FSW_CFLAGS) $< $(FSW_LIBS) $(LDFLAGS) $(LCM_LDLIBS) -o $@
+$(B)/bin/nadir-ctrl: sim/ctrl/main.c $(LCM_OWN_HDR) $(SIM_LIBS) | $(B)/bin
+	$(CC) $(SIM_CFLAGS) $< $(SIM_LIBS) $(LDFLAGS) $(LCM_LDLIBS) -o $@
+$(B)/bin/nadir-sil: sim/run/sil.c $(LCM_OWN_HDR) $(SIM_LIBS) | $(B)/bin
+	$(CC) $(SIM_CFLAGS) $< $(SIM_LIBS) $(LDFLAGS) $(LCM_LDLIBS) -o $@
+$(B)/bin/nadir-sil-report: sim/run/report_main.c $(LCM_OWN_HDR) $(SIM_LIBS) | $(B)/bin
+	$(CC) $(SIM_CFLAGS) $< $(SIM_LIBS) $(LDFLAGS) $(LCM_LDLIBS) -o $@
 
-$(LCM_TEST_BIN): $(B)/tests/%: tests/%.c tests/harness.h $(LCM_OWN_HDR) $(LCM_LIBS) \
+# tests sit above every layer
+$(LCM_TEST_BIN): $(B)/tests/%: tests/%.c tests/harness.h $(LCM_OWN_HDR) $(SIM_LIBS) \
                  $(LCM_BINS) $(NADIR_TYPES_JAR) $(NADIR_TOOLS_JAR) | $(B)/tests
-	$(CC) $(LCM_OWN_CFLAGS) -Itests $< $(LCM_LIBS) $(LDFLAGS) $(LCM_LDLIBS) -o $@
+	$(CC) $(SIM_CFLAGS) -Itests $< $(SIM_LIBS) $(LDFLAGS) $(LCM_LDLIBS) -o $@
 
 # Java: the types for lcm-spy, and the log checker (decodes a log the way
 # lcm-spy does: classes found by fingerprint on the class path)

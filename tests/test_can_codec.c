@@ -1,5 +1,5 @@
 /*
- * test_can_codec.c - the wheel-bus codec (src/can/rwbus.c): byte layouts,
+ * test_can_codec.c - the wheel-bus codec (src/rwbus/rwbus.c): byte layouts,
  * round trips at every field edge, every rejection path, the counters, and
  * a property test: any frame the decoder accepts re-encodes to the same
  * bytes.

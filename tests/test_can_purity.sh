@@ -1,6 +1,6 @@
 #!/bin/sh
 # test_can_purity.sh BUILD - the wheel-bus codec and the flight-side logic
-# (src/can/rwbus.c, rw_master.c) keep the core's promises: no heap, no
+# (src/rwbus/rwbus.c, rw_master.c) keep the core's promises: no heap, no
 # stdio, no OS, no writable globals (tools/check-purity.sh on an archive of
 # their objects); and they build for a flight target with the warning set
 # (arm-none-eabi, Cortex-M4, when that cross compiler is installed).
@@ -16,7 +16,7 @@ add() { # the "N passed, N failed" line of a log
     pass=$((pass + p)); fail=$((fail + f))
     [ "$f" -eq 0 ] || grep FAIL "$1"
 }
-ar rcs "$tmp/host.a" "$b/obj/can/rwbus.o" "$b/obj/can/rw_master.o"
+ar rcs "$tmp/host.a" "$b/obj/rwbus/rwbus.o" "$b/obj/can/rw_master.o"
 sh tools/check-purity.sh "$tmp/host.a" >"$tmp/host.log" 2>&1
 add "$tmp/host.log" "host objects"
 if command -v arm-none-eabi-gcc >/dev/null 2>&1; then
@@ -24,10 +24,10 @@ if command -v arm-none-eabi-gcc >/dev/null 2>&1; then
        -Wstrict-prototypes -Wmissing-prototypes -Wcast-qual -Wvla -Wundef \
        -Wwrite-strings -Werror"
     ok=1
-    for f in rwbus rw_master; do
+    for f in rwbus/rwbus can/rw_master; do
         arm-none-eabi-gcc $W -Os -mcpu=cortex-m4 -mthumb -mfloat-abi=hard \
-            -mfpu=fpv4-sp-d16 -Iinclude -Isrc/can -c "src/can/$f.c" \
-            -o "$tmp/$f.arm.o" >"$tmp/cc.log" 2>&1 || { ok=0; cat "$tmp/cc.log"; }
+            -mfpu=fpv4-sp-d16 -Iinclude -Isrc/wheel -Isrc/rwbus -Isrc/can -c "src/$f.c" \
+            -o "$tmp/${f#*/}.arm.o" >"$tmp/cc.log" 2>&1 || { ok=0; cat "$tmp/cc.log"; }
     done
     if [ $ok -eq 1 ]; then
         pass=$((pass + 1))

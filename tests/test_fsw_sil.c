@@ -13,6 +13,7 @@
 #include "ctrl.h"
 #include "env_sil.h"
 #include "fsw.h"
+#include "host_clock.h"
 #include "harness.h"
 #include "nadir/geo.h"
 #include "silcfg.h"
@@ -423,7 +424,7 @@ static void test_realtime(void)
     nadir_bridge_cfg_default(&bc);
     bc.insecure = 1;    /* pacing only: no command is sent */
     CHECK_EQ_INT(fsw_init(&f, &g_cfg, &o, &bc, l, stderr), 0);
-    w0 = fsw_mono_s();
+    w0 = nadir_clock_mono_s();
     for (k = 0; k < 100 && rc > 0; k++) {
         rc = fsw_iterate(&f, stderr);
         if (k == 5) {
@@ -432,7 +433,7 @@ static void test_realtime(void)
             nanosleep(&ts, NULL);
         }
     }
-    wall = fsw_mono_s() - w0;
+    wall = nadir_clock_mono_s() - w0;
     CHECK_EQ_INT(rc, 0);
     CHECK_EQ_INT(f.k, 20);
     CHECK(wall > 1.95 && wall < 2.05);

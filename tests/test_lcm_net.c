@@ -42,6 +42,7 @@
 #include "bridge.h"
 #include "cmd_auth.h"
 #include "fsw.h"
+#include "host_clock.h"
 #include "harness.h"
 #include "netns.h"
 #include "nadir_fsw_event_t.h"
@@ -144,10 +145,10 @@ static void on_event(const lcm_recv_buf_t *rb, const char *ch, void *u)
 
 static void pump(lcm_t *l, double seconds)
 {
-    double end = fsw_mono_s() + seconds;
+    double end = nadir_clock_mono_s() + seconds;
     int k;
     for (k = 0; k < 1000000; k++) {
-        double left = end - fsw_mono_s();
+        double left = end - nadir_clock_mono_s();
         if (left <= 0.0) {
             break;
         }
@@ -763,7 +764,7 @@ static void test_flood(void)
     sent++;
     pump(l, 0.2);
     n0 = sk.n_state;
-    t0 = fsw_mono_s();
+    t0 = nadir_clock_mono_s();
     for (i = 0; i < n_good + n_nan; i++) {
         cmd_fill(&m, ++seq, 5.0);
         if (i % 3 == 2) {
@@ -775,7 +776,7 @@ static void test_flood(void)
             pump(l, 0.03);
         }
     }
-    t_flood = fsw_mono_s() - t0;
+    t_flood = nadir_clock_mono_s() - t0;
     pump(l, 0.5);
     cmd_fill(&m, ++seq, 5.0);      /* the last one arrives: the count closes */
     cmd_send(l, "F_CMD", &m);
@@ -788,7 +789,7 @@ static void test_flood(void)
     {
         const nadir_fsw_event_t *e = &sk.event;   /* STOP: the final counters */
         int64_t lost = sent - e->n_cmd_received;
-        double exp_states = (fsw_mono_s() - t0) * 10.0;
+        double exp_states = (nadir_clock_mono_s() - t0) * 10.0;
         printf("flood: %lld sent in %.2f s; nadir-fsw received %lld (accepted %lld, rejected "
                "%lld: %lld non-finite); lost before the bridge %lld; the kernel's drop count "
                "on its socket (all traffic of the group) %lld; seq gaps %lld; states %d "
@@ -920,20 +921,20 @@ static int bench(void)
         return 1;
     }
     memset(&x, 0, sizeof x);
-    c0 = fsw_thread_cpu_s();
+    c0 = nadir_clock_thread_cpu_s();
     for (i = 0; i < n; i++) {
         (void)nadir_bridge_publish_state(&b, &s, 4, &x);
     }
-    cpu_pub = (fsw_thread_cpu_s() - c0) / n;
-    c0 = fsw_thread_cpu_s();
+    cpu_pub = (nadir_clock_thread_cpu_s() - c0) / n;
+    c0 = nadir_clock_thread_cpu_s();
     for (i = 0; i < n; i++) {
         (void)fsw_frames_sync(&p, NULL, &s, &tel);
     }
-    cpu_sync = (fsw_thread_cpu_s() - c0) / n;
+    cpu_sync = (nadir_clock_thread_cpu_s() - c0) / n;
     /* 100 Hz for 5 s, paced on absolute deadlines: process CPU / wall */
     clock_gettime(CLOCK_MONOTONIC, &next);
-    w0 = fsw_mono_s();
-    c0 = fsw_process_cpu_s();
+    w0 = nadir_clock_mono_s();
+    c0 = nadir_clock_process_cpu_s();
     for (i = 0; i < 500; i++) {
         (void)fsw_frames_sync(&p, NULL, &s, &tel);
         (void)nadir_bridge_publish_state(&b, &s, 4, &x);
@@ -944,12 +945,12 @@ static int bench(void)
         }
         clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, NULL);
     }
-    cpu_run = fsw_process_cpu_s() - c0;
-    wall_run = fsw_mono_s() - w0;
+    cpu_run = nadir_clock_process_cpu_s() - c0;
+    wall_run = nadir_clock_mono_s() - w0;
     /* the same pacing with nothing published: the cost of the wake-ups */
     clock_gettime(CLOCK_MONOTONIC, &next);
-    w0 = fsw_mono_s();
-    c0 = fsw_process_cpu_s();
+    w0 = nadir_clock_mono_s();
+    c0 = nadir_clock_process_cpu_s();
     for (i = 0; i < 500; i++) {
         next.tv_nsec += 10000000;
         if (next.tv_nsec >= 1000000000) {
@@ -958,8 +959,8 @@ static int bench(void)
         }
         clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, NULL);
     }
-    cpu_idle = fsw_process_cpu_s() - c0;
-    wall_idle = fsw_mono_s() - w0;
+    cpu_idle = nadir_clock_process_cpu_s() - c0;
+    wall_idle = nadir_clock_mono_s() - w0;
     nadir_bridge_close(&b);
     printf("state publication (encode + udpm send), %d times: %.2f us CPU each\n", n,
            cpu_pub * 1e6);

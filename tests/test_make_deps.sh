@@ -66,7 +66,9 @@ for f in "$src"/src/cli/*.c; do
     [ "$(basename "$f")" = main.c ] && continue
     objs="$objs obj/cli/$(basename "$f" .c).o"
 done
-for f in rwbus rw_master can_sock can_wheels; do
+for f in "$src"/src/scenario/*.c; do objs="$objs obj/scenario/$(basename "$f" .c).o"; done
+[ -f "$src/src/rwbus/rwbus.c" ] && objs="$objs obj/rwbus/rwbus.o"
+for f in rw_master can_sock can_wheels; do
     [ -f "$src/src/can/$f.c" ] && objs="$objs obj/can/$f.o"
 done
 progs="bin/nadir tests/test_vecmath"

@@ -13,7 +13,7 @@
 #include <string.h>
 
 #include "ctrl.h"
-#include "fsw.h"
+#include "host_clock.h"
 #include "lcmopt.h"
 
 static volatile sig_atomic_t g_stop;
@@ -87,7 +87,7 @@ int main(int argc, char **argv)
         fputs("ready\n", stdout);
         fflush(stdout);
     }
-    c0 = fsw_thread_cpu_s();
+    c0 = nadir_clock_thread_cpu_s();
     rc = 0;
     while (!g_stop && !(exit_on_stop && g_ctrl.stop_seen)) {
         if (lcm_handle_timeout(g_ctrl.lcm, 200) < 0) {
@@ -99,7 +99,7 @@ int main(int argc, char **argv)
     fprintf(stderr, "nadir-ctrl: %lld states (%lld malformed), %lld commands, "
             "%.2f us CPU per state\n", (long long)g_ctrl.n_states,
             (long long)g_ctrl.n_bad, (long long)g_ctrl.n_cmds,
-            g_ctrl.n_states > 0 ? 1e6 * (fsw_thread_cpu_s() - c0) / (double)g_ctrl.n_states
+            g_ctrl.n_states > 0 ? 1e6 * (nadir_clock_thread_cpu_s() - c0) / (double)g_ctrl.n_states
                                 : 0.0);
     ctrl_node_close(&g_ctrl);
     return rc;

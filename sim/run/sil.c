@@ -39,6 +39,7 @@
 #include "cmd_auth.h"
 #include "ctrl.h"
 #include "fsw.h"
+#include "host_clock.h"
 #include "netns.h"
 #include "report.h"
 
@@ -329,8 +330,8 @@ static int run_processes(const opts_t *o, const char *url, const char *log)
         return -1;
     }
     /* the controller says "ready" once it is subscribed */
-    t0 = fsw_mono_s();
-    while (got < (ssize_t)sizeof line - 1 && fsw_mono_s() - t0 < 10.0) {
+    t0 = nadir_clock_mono_s();
+    while (got < (ssize_t)sizeof line - 1 && nadir_clock_mono_s() - t0 < 10.0) {
         ssize_t r = read(fd, line + got, sizeof line - 1 - (size_t)got);
         if (r <= 0) {
             break;
@@ -429,7 +430,7 @@ int main(int argc, char **argv)
     opts_t o;
     char log[PATH_MAX + 16];
     int i, rc;
-    double t0 = fsw_mono_s();
+    double t0 = nadir_clock_mono_s();
 
     memset(&o, 0, sizeof o);
     for (i = 1; i < argc; i++) {
@@ -501,10 +502,10 @@ int main(int argc, char **argv)
     if (rc != 0) {
         return 1;
     }
-    fprintf(stderr, "nadir-sil: run done in %.1f s wall; report:\n", fsw_mono_s() - t0);
+    fprintf(stderr, "nadir-sil: run done in %.1f s wall; report:\n", nadir_clock_mono_s() - t0);
     rc = report_make(log, o.dir, g_cfg.settle_band_rad, stdout, stderr);
     fprintf(stdout, "LCM log: %s (replay: lcm-logplayer, or make spy "
             "LCM_URL=file://<absolute path>)\n", log);
-    fprintf(stderr, "nadir-sil: total %.1f s wall\n", fsw_mono_s() - t0);
+    fprintf(stderr, "nadir-sil: total %.1f s wall\n", nadir_clock_mono_s() - t0);
     return rc == 0 ? 0 : 1;
 }

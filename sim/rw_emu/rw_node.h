@@ -25,7 +25,7 @@
 #include <stdint.h>
 
 #include "rwbus.h"
-#include "rw_master.h" /* nadir_can_tx_fn */
+#include "rwbus_link.h"
 
 /** Wheel and firmware parameters. */
 typedef struct {

@@ -4,7 +4,7 @@
  * frame classes).
  */
 #include "can_sock.h"
-#include "rw_master.h"
+#include "rwbus_link.h"
 
 #include <errno.h>
 #include <fcntl.h>

@@ -15,6 +15,7 @@
 #include <stdint.h>
 
 #include "rwbus.h"
+#include "rwbus_link.h"
 
 #ifdef __cplusplus
 extern "C" {

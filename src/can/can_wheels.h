@@ -1,6 +1,6 @@
 /*
  * can_wheels.h - the SocketCAN wheel-bus driver: nadir_wheel_if_t
- * (src/fsw/wheel_if.h) over a CAN interface.
+ * (src/wheel/wheel_if.h) over a CAN interface.
  *
  * It joins the protocol logic (rw_master.h) to a raw CAN socket
  * (can_sock.h).  The caller owns the context struct; nothing is allocated.
@@ -26,7 +26,7 @@
 
 #include "can_sock.h"
 #include "rw_master.h"
-#include "../fsw/wheel_if.h"
+#include "wheel_if.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -47,15 +47,12 @@
 #include <stdint.h>
 
 #include "rwbus.h"
-#include "../fsw/wheel_if.h"
+#include "rwbus_link.h"
+#include "wheel_if.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/** Sends one frame; returns 0 or a negative errno value (-ENOBUFS, ...).
- *  Must not block. */
-typedef int (*nadir_can_tx_fn)(void *ctx, const nadir_can_frame_t *f);
 
 /** One wheel's data sheet, for the plausibility checks (defaults: the
  *  wheel of sim/rw_emu, rw_node_default_cfg). */
@@ -102,16 +99,6 @@ typedef struct {
     uint32_t recover_statuses;    /**< plausible statuses to recover (10) */
     uint32_t recover_heartbeats;  /**< operational heartbeats to recover (2) */
 } nadir_rw_master_cfg_t;
-
-/** Bus conditions reported by the transport (nadir_rw_master_bus). */
-#define NADIR_RW_BUS_OFF         0x01u  /**< controller bus-off */
-#define NADIR_RW_BUS_PASSIVE     0x02u  /**< controller error-passive */
-#define NADIR_RW_BUS_WARNING     0x04u  /**< error counters above 96 */
-#define NADIR_RW_BUS_RESTARTED   0x08u  /**< controller restarted after bus-off */
-#define NADIR_RW_BUS_RX_OVERFLOW 0x10u  /**< frames lost in receive queues */
-#define NADIR_RW_BUS_TX_FAIL     0x20u  /**< a frame could not be queued */
-#define NADIR_RW_BUS_NO_ACK      0x40u  /**< nobody acknowledged a frame */
-#define NADIR_RW_BUS_PROTOCOL    0x80u  /**< protocol violation / bus error */
 
 /** Event kinds. */
 #define NADIR_RW_EV_STATE  1u  /**< code = new nadir_wheel_state_t */

@@ -2,6 +2,7 @@
  * fsw.c - the flight module (fsw.h).
  */
 #include "fsw.h"
+#include "host_clock.h"
 
 #include <errno.h>
 #include <math.h>
@@ -12,27 +13,6 @@
 
 #include "nadir_fsw_event_t.h"
 #include "nadir_fsw_state_t.h"
-
-double fsw_thread_cpu_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
-double fsw_process_cpu_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
-double fsw_mono_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
 
 void fsw_opts_default(fsw_opts_t *o)
 {
@@ -256,8 +236,8 @@ int fsw_init(fsw_t *f, const sil_cfg_t *cfg, const fsw_opts_t *o,
         fsw_wheels_close(&f->wheels);
         return -1;
     }
-    f->wall_start_s = fsw_mono_s();
-    f->cpu_start_s = fsw_process_cpu_s();
+    f->wall_start_s = nadir_clock_mono_s();
+    f->cpu_start_s = nadir_clock_process_cpu_s();
     (void)nadir_bridge_event(&f->bridge, NADIR_FSW_EVENT_T_KIND_START, 0, 0, -1,
                              (double)f->n_steps, 0);
     return 0;
@@ -320,7 +300,7 @@ static int serve_until(fsw_t *f, double deadline_s)
     int guard;
     /* bounded: each round either handles a message or waits out the rest */
     for (guard = 0; guard < 100000 && !f->stop; guard++) {
-        double left = deadline_s - fsw_mono_s();
+        double left = deadline_s - nadir_clock_mono_s();
         int ms;
         struct pollfd pfd;
         if (left <= 0.0) {
@@ -348,7 +328,7 @@ static int serve_until(fsw_t *f, double deadline_s)
 static int pace(fsw_t *f, long k_next, FILE *err)
 {
     double deadline = f->wall_start_s + (double)k_next * f->dt_s;
-    if (fsw_mono_s() > deadline) {
+    if (nadir_clock_mono_s() > deadline) {
         f->overruns++;
         return 0;
     }
@@ -375,11 +355,11 @@ static void progress(fsw_t *f, int last)
         }
         fprintf(stderr, "\r  t %8.0f / %.0f s  %3ld%%  pointing error %8.4f deg  "
                 "wall %6.1f s%s", t, total, pct, f->pointing_error_rad * 180.0 / NADIR_PI,
-                fsw_mono_s() - f->wall_start_s, last ? "\n" : "");
+                nadir_clock_mono_s() - f->wall_start_s, last ? "\n" : "");
     } else if (last || f->k % step10 == 0) {
         fprintf(stderr, "  t %8.0f / %.0f s  %3ld%%  pointing error %8.4f deg  "
                 "wall %6.1f s\n", t, total, pct, f->pointing_error_rad * 180.0 / NADIR_PI,
-                fsw_mono_s() - f->wall_start_s);
+                nadir_clock_mono_s() - f->wall_start_s);
     }
     fflush(stderr);
 }
@@ -404,7 +384,7 @@ int fsw_iterate(fsw_t *f, FILE *err)
     (void)nadir_bridge_tick(&f->bridge);
 
     /* CPU time of a step: environment, wheels and propagator */
-    c0 = fsw_thread_cpu_s();
+    c0 = nadir_clock_thread_cpu_s();
     if (f->k % f->every_env == 0) {
         refresh_env(f, err);
     }
@@ -429,7 +409,7 @@ int fsw_iterate(fsw_t *f, FILE *err)
         note_wheel_faults(f, f->wst, n);
         bus_events(f);
     }
-    cpu_pre = fsw_thread_cpu_s() - c0;
+    cpu_pre = nadir_clock_thread_cpu_s() - c0;
 
     if (f->k % f->every_state == 0) {
         int64_t seq;
@@ -438,11 +418,11 @@ int fsw_iterate(fsw_t *f, FILE *err)
         }
         seq = f->bridge.seq_state;
         if (f->opt.lockstep) {
-            double deadline = fsw_mono_s() + f->opt.lockstep_wait_ms * 1e-3;
+            double deadline = nadir_clock_mono_s() + f->opt.lockstep_wait_ms * 1e-3;
             int guard;
             for (guard = 0; guard < 1000000 && f->bridge.last_state_seq < seq && !f->stop;
                  guard++) {
-                double left = deadline - fsw_mono_s();
+                double left = deadline - nadir_clock_mono_s();
                 if (left <= 0.0) {
                     f->lockstep_misses++;
                     break;
@@ -483,7 +463,7 @@ int fsw_iterate(fsw_t *f, FILE *err)
             f->bus_polled = 1;
         }
     }
-    c0 = fsw_thread_cpu_s();
+    c0 = nadir_clock_thread_cpu_s();
     memset(&cmd, 0, sizeof cmd);
     if (rc != 0 || fsw_wheels_plant_torques(&f->wheels, f->wst, n, f->s.wheel_speed_rad_s,
                                             f->dt_s, cmd.wheel_torque_N_m) != 0) {
@@ -503,7 +483,7 @@ int fsw_iterate(fsw_t *f, FILE *err)
                 nadir_status_str(st));
         return -1;
     }
-    nadir_bridge_note_step(&f->bridge, f->s.flags, cpu_pre + fsw_thread_cpu_s() - c0);
+    nadir_bridge_note_step(&f->bridge, f->s.flags, cpu_pre + nadir_clock_thread_cpu_s() - c0);
     f->k++;
     if (f->opt.progress) {
         progress(f, f->k == f->n_steps);
@@ -525,8 +505,8 @@ int fsw_run(fsw_t *f, FILE *err)
 
 void fsw_finish(fsw_t *f, FILE *err)
 {
-    double wall = fsw_mono_s() - f->wall_start_s;
-    double cpu = fsw_process_cpu_s() - f->cpu_start_s;
+    double wall = nadir_clock_mono_s() - f->wall_start_s;
+    double cpu = nadir_clock_process_cpu_s() - f->cpu_start_s;
     nadir_bridge_t *b = &f->bridge;
     /* the final state and health, then STOP */
     nadir_bridge_set_time(b, (uint64_t)llround((double)f->k * f->dt_s * 1e9), f->s.t.tt_ns);

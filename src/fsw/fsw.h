@@ -108,11 +108,4 @@ int fsw_iterate(fsw_t *f, FILE *err);
 /** Final health event, STOP event, summary line on err; closes the bridge. */
 void fsw_finish(fsw_t *f, FILE *err);
 
-/** CPU time of the calling thread, s. */
-double fsw_thread_cpu_s(void);
-/** CPU time of the process, s. */
-double fsw_process_cpu_s(void);
-/** Monotonic wall clock, s. */
-double fsw_mono_s(void);
-
 #endif /* NADIR_FSW_FSW_H */

@@ -51,7 +51,7 @@ static const sil_key_t keys[SK_COUNT] = {
 };
 
 /* Key lines are read with the scenario parser's own number and white-space
- * rules (src/cli/scenario.h), so both files of a run agree on them. */
+ * rules (src/scenario/scenario.h), so both files of a run agree on them. */
 static int numbers(const char *v, double *out, size_t nmax, size_t *got)
 {
     const char *why = "";

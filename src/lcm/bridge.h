@@ -9,7 +9,7 @@
  * docs/security.md) before anything is applied; a
  * message that fails a check is rejected, counted by reason and reported
  * with an event, never applied, and never a crash.  A valid command goes
- * to the wheels through the wheel interface (src/fsw/wheel_if.h).
+ * to the wheels through the wheel interface (src/wheel/wheel_if.h).
  *
  * Watchdog: the wheels start in safe mode (every wheel IDLE: zero motor
  * torque).  The first valid command leaves it (event WATCHDOG_CLEAR); when

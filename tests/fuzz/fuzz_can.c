@@ -1,6 +1,6 @@
 /*
  * fuzz_can.c - libFuzzer target: decoding of reaction-wheel bus frames
- * (nadir_rwbus_decode, src/can/rwbus.c) and the master that consumes them
+ * (nadir_rwbus_decode, src/rwbus/rwbus.c) and the master that consumes them
  * (nadir_rw_master_rx, src/can/rw_master.c).
  *
  * The input is a sequence of 16-byte records: identifier (4 bytes, little

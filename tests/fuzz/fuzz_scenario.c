@@ -1,6 +1,6 @@
 /*
  * fuzz_scenario.c - libFuzzer target: the scenario-file parser of
- * `nadir propagate` (src/cli/scenario.c), from arbitrary bytes.
+ * `nadir propagate` (src/scenario/scenario.c), from arbitrary bytes.
  *
  * The input is handed to scn_parse as the file's content (fmemopen).  The
  * parser must return 0 or -1 without a memory error, a leak or undefined

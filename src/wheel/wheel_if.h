@@ -10,8 +10,8 @@
  * Units: SI (rad/s, N m, A, V, degC).  Times are monotonic nanoseconds
  * supplied by the caller (no clock is read behind its back).
  */
-#ifndef NADIR_FSW_WHEEL_IF_H
-#define NADIR_FSW_WHEEL_IF_H
+#ifndef NADIR_WHEEL_WHEEL_IF_H
+#define NADIR_WHEEL_WHEEL_IF_H
 
 #include <stddef.h>
 #include <stdint.h>
@@ -100,4 +100,4 @@ typedef struct {
     int (*poll)(void *ctx, uint64_t now_ns, nadir_wheel_status_t st[], size_t n);
 } nadir_wheel_if_t;
 
-#endif /* NADIR_FSW_WHEEL_IF_H */
+#endif /* NADIR_WHEEL_WHEEL_IF_H */

@@ -4,8 +4,8 @@
  * with a reason, at a size limit, a line-length limit, a line-count limit,
  * a NUL byte, or a time limit on a pipe or fifo.  Limits: docs/cli.md.
  */
-#ifndef NADIR_CLI_INPUT_H
-#define NADIR_CLI_INPUT_H
+#ifndef NADIR_SCENARIO_INPUT_H
+#define NADIR_SCENARIO_INPUT_H
 
 #include <stddef.h>
 #include <stdio.h>
@@ -88,4 +88,4 @@ num_class_t cli_number(const char *s, const char **end, double *out);
 /** A short reason for a class other than NUM_OK ("too large for a double"). */
 const char *cli_number_why(num_class_t c);
 
-#endif /* NADIR_CLI_INPUT_H */
+#endif /* NADIR_SCENARIO_INPUT_H */

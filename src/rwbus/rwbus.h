@@ -14,8 +14,8 @@
  * a field outside its range) is rejected with a reason, counted in a
  * caller-owned nadir_rwbus_stats_t, and never half-decoded.
  */
-#ifndef NADIR_CAN_RWBUS_H
-#define NADIR_CAN_RWBUS_H
+#ifndef NADIR_RWBUS_RWBUS_H
+#define NADIR_RWBUS_RWBUS_H
 
 #include <stddef.h>
 #include <stdint.h>
@@ -295,4 +295,4 @@ const char *nadir_rwbus_reject_str(nadir_rwbus_reject_t r);
 }
 #endif
 
-#endif /* NADIR_CAN_RWBUS_H */
+#endif /* NADIR_RWBUS_RWBUS_H */

@@ -4,8 +4,8 @@
  * space-separated numbers, SI units.  Every key, its unit, default and
  * range: docs/scenario.md.
  */
-#ifndef NADIR_CLI_SCENARIO_H
-#define NADIR_CLI_SCENARIO_H
+#ifndef NADIR_SCENARIO_SCENARIO_H
+#define NADIR_SCENARIO_SCENARIO_H
 
 #include <stddef.h>
 #include <stdio.h>
@@ -79,4 +79,4 @@ int scn_parse(FILE *in, const char *name, scn_t *s, FILE *err);
 int scn_env(const scn_t *s, const nadir_state_t *st, nadir_env_t *work,
             const nadir_env_t **env);
 
-#endif /* NADIR_CLI_SCENARIO_H */
+#endif /* NADIR_SCENARIO_SCENARIO_H */
