@@ -199,6 +199,7 @@ static void test_env(void)
     CHECK_EQ_INT(sil_cfg_load(SCN, &g_cfg, stderr), 0);
     CHECK_EQ_INT(nadir_prop_init(&p, &g_cfg.scn.sc, &g_cfg.scn.cfg), NADIR_OK);
     CHECK_EQ_INT(sil_cfg_initial_state(&g_cfg, &p, &s, stderr), 0);
+    memset(&ec, 0, sizeof ec);
     ec.indices = g_cfg.indices;
     ec.atmos_n = g_cfg.atmos_n;
     CHECK_EQ_INT(fsw_env_compute(&ec, &s, &env, &model), 0);
@@ -229,6 +230,78 @@ static void test_env(void)
     CHECK(nadir_vec3_norm(tel.torque_gg_body_N_m) > 0.0);
     CHECK(nadir_vec3_norm(tel.torque_aero_body_N_m) > 0.0);
     CHECK_NEAR(tel.mjd_utc, 60676.0, 1e-9);
+}
+
+/* The telemetry's environment (fsw_env_compute, configured as fsw_init
+ * does from the propagator's cfg) against the core's own, which drives the
+ * dynamics: the aero + radiation angular acceleration of one step from the
+ * same state, with either, every 97th step of one orbit; and with the
+ * environment held for sil_env_period_s as the telemetry holds it.  The
+ * figures are those env_sil.h states. */
+static nadir_prop_t g_ep, g_ep_grav;
+static nadir_state_t g_ea, g_e1, g_e2, g_e0;
+static void test_env_vs_core(void)
+{
+    fsw_env_cfg_t ec;
+    nadir_env_t env, held;
+    const char *model = "";
+    double worst = 0.0, worst_held = 0.0, ref = 0.0, d1[3], d2[3], dd[3];
+    long k, n_orbit;
+    int i, fails = 0;
+
+    CHECK_EQ_INT(sil_cfg_load(SCN, &g_cfg, stderr), 0);
+    CHECK_EQ_INT(nadir_prop_init(&g_ep, &g_cfg.scn.sc, &g_cfg.scn.cfg), NADIR_OK);
+    g_ep_grav = g_ep;
+    g_ep_grav.cfg.torques &= ~(NADIR_TORQUE_AERO | NADIR_TORQUE_SRP);
+    CHECK((g_ep.cfg.torques & (NADIR_TORQUE_AERO | NADIR_TORQUE_SRP)) != 0);
+    CHECK_EQ_INT(sil_cfg_initial_state(&g_cfg, &g_ep, &g_ea, stderr), 0);
+    CHECK_EQ_INT(nadir_prop_start(&g_ep, &g_ea, g_cfg.scn.step_s), NADIR_OK);
+    memset(&ec, 0, sizeof ec);
+    ec.indices = g_ep.cfg.atmos;
+    ec.atmos_n = g_ep.cfg.hp_exponent;
+    ec.eop = g_ep.cfg.eop;
+    CHECK_NEAR(ec.atmos_n, g_cfg.atmos_n, 0.0);   /* one exponent for the run */
+    nadir_env_default(&held);
+    n_orbit = (long)(5677.0 / g_cfg.scn.step_s);
+    for (k = 0; k < n_orbit && fails == 0; k++) {
+        if (k % 10 == 0 && fsw_env_compute(&ec, &g_ea, &held, &model) != 0) {
+            fails++;
+        }
+        if (k % 97 == 0) {
+            if (fsw_env_compute(&ec, &g_ea, &env, &model) != 0) {
+                fails++;
+                break;
+            }
+            g_e1 = g_ea; g_e2 = g_ea; g_e0 = g_ea;
+            fails += nadir_prop_step(&g_ep, &g_e1, &env, NULL, g_cfg.scn.step_s) < 0;
+            fails += nadir_prop_step(&g_ep, &g_e2, NULL, NULL, g_cfg.scn.step_s) < 0;
+            fails += nadir_prop_step(&g_ep_grav, &g_e0, NULL, NULL, g_cfg.scn.step_s) < 0;
+            for (i = 0; i < 3; i++) {
+                d1[i] = g_e1.att[NADIR_FRAME_ICRF].wdot_rad_s2[i] - g_e0.att[NADIR_FRAME_ICRF].wdot_rad_s2[i];
+                d2[i] = g_e2.att[NADIR_FRAME_ICRF].wdot_rad_s2[i] - g_e0.att[NADIR_FRAME_ICRF].wdot_rad_s2[i];
+                dd[i] = d1[i] - d2[i];
+            }
+            if (nadir_vec3_norm(dd) > worst) {
+                worst = nadir_vec3_norm(dd);
+                ref = nadir_vec3_norm(d2);
+            }
+            g_e1 = g_ea;
+            fails += nadir_prop_step(&g_ep, &g_e1, &held, NULL, g_cfg.scn.step_s) < 0;
+            for (i = 0; i < 3; i++) {
+                dd[i] = g_e1.att[NADIR_FRAME_ICRF].wdot_rad_s2[i] - g_e2.att[NADIR_FRAME_ICRF].wdot_rad_s2[i];
+            }
+            if (nadir_vec3_norm(dd) > worst_held) {
+                worst_held = nadir_vec3_norm(dd);
+            }
+        }
+        fails += nadir_prop_step(&g_ep, &g_ea, NULL, NULL, g_cfg.scn.step_s) < 0;
+    }
+    CHECK_EQ_INT(fails, 0);
+    printf("env vs core over %ld steps: aero+srp angular acceleration differs by %.3e "
+           "rad/s^2 (of %.3e); held 1 s: %.3e\n", k, worst, ref, worst_held);
+    CHECK(ref > 1e-7);                 /* the torques are there to compare */
+    CHECK(worst < 1.2e-10);            /* measured 3.9e-11 */
+    CHECK(worst_held < 5.5e-9);        /* measured 1.8e-9 */
 }
 
 static void test_law(void)
@@ -450,6 +523,7 @@ int main(void)
     test_cfg();
     test_cfg_hostile();
     test_env();
+    test_env_vs_core();
     test_law();
     test_loop();
     test_realtime();

@@ -11,17 +11,18 @@
 #include "nadir/geo.h"
 
 /* ICRF -> ITRS at the epoch t, and the Earth's angular velocity in ITRS
- * and ICRF.  UT1 = UTC, xp = yp = 0, dX = dY = 0 (docs/conventions.md §5). */
-static int earth_at(nadir_time_t t, double icrf_to_itrs[3][3],
+ * and ICRF, with the Earth-orientation inputs the propagator uses
+ * (nadir_prop_cfg_t.eop; zero when unknown, docs/conventions.md §5). */
+static int earth_at(nadir_time_t t, const nadir_eop_t *eop, double icrf_to_itrs[3][3],
                     double w_itrs[3], double w_icrf[3])
 {
     double tt1, tt2, u1, u2;
     uint32_t flags = 0;
     nadir_time_tt_jd(t, &tt1, &tt2);
-    if (nadir_time_ut1_jd(t, 0.0, &u1, &u2, &flags) < 0
-        || nadir_earth_icrf_to_itrs(tt1, tt2, u1, u2, 0.0, 0.0, 0.0, 0.0,
-                                    icrf_to_itrs) != NADIR_OK
-        || nadir_earth_omega_itrs(0.0, 0.0, w_itrs) != NADIR_OK) {
+    if (nadir_time_ut1_jd(t, eop->dut1_s, &u1, &u2, &flags) < 0
+        || nadir_earth_icrf_to_itrs(tt1, tt2, u1, u2, eop->xp_rad, eop->yp_rad,
+                                    eop->dx_rad, eop->dy_rad, icrf_to_itrs) != NADIR_OK
+        || nadir_earth_omega_itrs(eop->xp_rad, eop->yp_rad, w_itrs) != NADIR_OK) {
         return -1;
     }
     nadir_mat3_tmul_vec(icrf_to_itrs, w_itrs, w_icrf);
@@ -49,7 +50,7 @@ int fsw_env_compute(const fsw_env_cfg_t *cfg, const nadir_state_t *s,
     }
     r = s->pos[NADIR_FRAME_ICRF].r_m;
     v = s->pos[NADIR_FRAME_ICRF].v_m_s;
-    if (earth_at(s->t, m, w_itrs, w_icrf) != 0) {
+    if (earth_at(s->t, &cfg->eop, m, w_itrs, w_icrf) != 0) {
         *model = "Earth orientation";
         return -1;
     }
@@ -100,7 +101,7 @@ int fsw_frames_sync(const nadir_prop_t *p, const nadir_env_t *env,
     if (nadir_time_to_mjd_utc(t, &tel->mjd_utc, NULL) < 0) {
         return -1;
     }
-    if (earth_at(t, m, w_itrs, w_icrf) != 0
+    if (earth_at(t, &p->cfg.eop, m, w_itrs, w_icrf) != 0
         || nadir_earth_pv_icrf_to_itrs(m, w_itrs, pi->r_m, pi->v_m_s,
                                        s->pos[NADIR_FRAME_GEOC].r_m,
                                        s->pos[NADIR_FRAME_GEOC].v_m_s) != NADIR_OK

@@ -1,14 +1,20 @@
 /*
- * env_sil.h - the environment of one propagator step for software-in-the-
- * loop runs, and the frames and torques the flight module publishes.
+ * env_sil.h - the environment the flight module publishes, and its frames
+ * and torques.
  *
- * fsw_env_compute is the one place that turns a state into a nadir_env_t
- * (density, velocity relative to the atmosphere, Sun direction, flux,
- * illuminated fraction); when the core offers its own environment, this
- * function is what changes.  Models:
+ * The dynamics of a SIL step do not use this file: nadir-fsw steps the
+ * propagator with env NULL, so the orbit's forces and the attitude's
+ * torques take the core's own environment (nadir/prop.h, "Environment").
+ * fsw_env_compute exists because the flight module also publishes that
+ * environment (density, illuminated fraction) and the aero and radiation
+ * torques it drives, and the core has no call that hands its environment
+ * out as a nadir_env_t.  It evaluates the same models with the same
+ * configuration as the propagator (fsw_env_cfg_t is filled from the
+ * propagator's nadir_prop_cfg_t: space weather, Harris-Priester exponent,
+ * Earth-orientation inputs):
  *   - Earth orientation: IAU 2006/2000A CIO-based ICRF -> ITRS
- *     (nadir/earth.h) with UT1 = UTC and no polar motion (docs/conventions.md §5:
- *     zero when not given);
+ *     (nadir/earth.h) with the propagator's UT1 - UTC, polar motion and
+ *     pole offsets (zero when unknown, docs/conventions.md §5);
  *   - Sun: nadir_ephem_sun (VSOP87 + lunar series), geocentric, TDB = TT;
  *   - shadow: conical Earth shadow (nadir_ephem_shadow, Earth only);
  *   - flux: 1361 W/m^2 at 1 au scaled by distance (nadir_ephem_solar_flux);
@@ -16,6 +22,17 @@
  *     position, bulge from the Sun's ITRS direction;
  *   - atmosphere co-rotating with the Earth: v_rel = v - w_E x r (ICRF,
  *     w_E the Earth's angular velocity turned into ICRF).
+ * Measured against the core (tests/test_fsw_sil.c, env_vs_core: one
+ * orbit of sim/scenarios/sil_default.scn, every 97th step): the aero +
+ * radiation angular acceleration of one step with this environment differs
+ * from the core's own by at most 3.9e-11 rad/s^2 of 6.7e-7 (6e-5), and by
+ * 1.8e-9 when held for sil_env_period_s = 1 s as the telemetry holds it.
+ * (Before the dynamics used the core's, the SIL ran its attitude torques on
+ * this environment with its own exponent, 6, against the orbit's 4:
+ * 1.1e-7 rad/s^2, a fifth of the torque.)
+ *
+ * Return values (docs/conventions.md, "Errors"): 0, or a negative errno
+ * value.
  */
 #ifndef NADIR_FSW_ENV_SIL_H
 #define NADIR_FSW_ENV_SIL_H
@@ -27,6 +44,7 @@
 typedef struct {
     nadir_atmos_indices_t indices;  /**< space weather */
     double atmos_n;                 /**< Harris-Priester cosine exponent */
+    nadir_eop_t eop;                /**< Earth-orientation inputs */
 } fsw_env_cfg_t;
 
 /**

@@ -202,8 +202,9 @@ int fsw_init(fsw_t *f, const sil_cfg_t *cfg, const fsw_opts_t *o,
     f->every_status = every(cfg->status_hz, f->dt_s);
     f->every_health = every(cfg->health_hz, f->dt_s);
     f->every_env = every(1.0 / cfg->env_period_s, f->dt_s);
-    f->env_cfg.indices = cfg->indices;
-    f->env_cfg.atmos_n = cfg->atmos_n;
+    f->env_cfg.indices = f->prop.cfg.atmos;
+    f->env_cfg.atmos_n = f->prop.cfg.hp_exponent;
+    f->env_cfg.eop = f->prop.cfg.eop;
     nadir_env_default(&f->env);
     if (fsw_wheels_realtime(&f->wheels) && adopt_bus_speeds(f, err) != 0) {
         fsw_wheels_close(&f->wheels);
@@ -252,8 +253,9 @@ static void refresh_env(fsw_t *f, FILE *err)
     }
     if (fsw_env_compute(&f->env_cfg, &f->s, &f->env, &model) != 0) {
         if (f->env_ok || f->k == 0) {
-            fprintf(err, "nadir-fsw: environment (%s) failed at t = %.3f s: aero and "
-                    "radiation torques off until it recovers\n", model,
+            fprintf(err, "nadir-fsw: environment (%s) failed at t = %.3f s: its "
+                    "telemetry (density, aero and radiation torques) off until it "
+                    "recovers\n", model,
                     (double)f->k * f->dt_s);
         }
         f->env_ok = 0;
@@ -471,13 +473,10 @@ int fsw_iterate(fsw_t *f, FILE *err)
             cmd.wheel_torque_N_m[i] = 0.0;   /* nothing known: no torque */
         }
     }
-    st = nadir_prop_step(&f->prop, &f->s, f->env_ok ? &f->env : NULL, &cmd, f->dt_s);
-    if (st == NADIR_EINVAL && !f->env_ok) {
-        /* the environment is missing: step without the torques it drives */
-        nadir_prop_t p2 = f->prop;
-        p2.cfg.torques &= ~(NADIR_TORQUE_AERO | NADIR_TORQUE_SRP);
-        st = nadir_prop_step(&p2, &f->s, NULL, &cmd, f->dt_s);
-    }
+    /* the core's own environment (env NULL): one atmosphere, Sun and Earth
+     * orientation for the orbit's forces and the attitude's torques, the
+     * same as `nadir propagate` of the scenario; f->env is telemetry only */
+    st = nadir_prop_step(&f->prop, &f->s, NULL, &cmd, f->dt_s);
     if (st < 0) {
         fprintf(err, "nadir-fsw: propagator step %ld failed (%s)\n", f->k,
                 nadir_status_str(st));

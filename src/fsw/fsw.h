@@ -11,7 +11,8 @@
  *   3. when due: publish the wheels' status and the health event;
  *   4. the plant: rotor speeds to the wheels, poll the wheels, apply the
  *      torques they give (fsw_wheels_plant_torques) in one propagator step
- *      of dt (with the environment refreshed every env_period_s): the
+ *      of dt (the core's own environment; the published one, env,
+ *      refreshed every env_period_s, env_sil.h): the
  *      model's motor torques; for bus wheels the net torques from the
  *      momentum they exchanged over the step, so with a bus the step
  *      waits for its end on the wall clock (5.) and polls the wheels again

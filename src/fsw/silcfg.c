@@ -249,6 +249,21 @@ int sil_cfg_load(const char *path, sil_cfg_t *c, FILE *err)
     if (rc != 0) {
         return -1;
     }
+    /* One atmosphere for the run (the propagator's, for the orbit's drag
+     * and the attitude's torques): sil_f107_sfu, sil_f107a_sfu and sil_ap,
+     * when given, set the scenario's space weather, else they report it;
+     * sil_atmos_n sets the Harris-Priester exponent. */
+    if (seen[SK_F107] != 0) {
+        c->scn.cfg.atmos.f107_sfu = c->indices.f107_sfu;
+    }
+    if (seen[SK_F107A] != 0) {
+        c->scn.cfg.atmos.f107a_sfu = c->indices.f107a_sfu;
+    }
+    if (seen[SK_AP] != 0) {
+        c->scn.cfg.atmos.ap = c->indices.ap;
+    }
+    c->indices = c->scn.cfg.atmos;
+    c->scn.cfg.hp_exponent = c->atmos_n;
     if (c->have_ctrl_bias != 0 && (size_t)c->have_ctrl_bias != c->scn.sc.n_wheels) {
         fprintf(err, "%s:%ld: key 'sil_ctrl_bias_rad_s': %d speeds for %zu wheels\n",
                 path, seen[SK_BIAS], c->have_ctrl_bias, c->scn.sc.n_wheels);

@@ -29,9 +29,13 @@ typedef struct {
     double init_lvlh_error_rad;       /**< sil_init_lvlh_error_deg */
     double init_lvlh_axis[3];         /**< sil_init_lvlh_axis (unit) */
 
-    /* environment (src/fsw/env_sil.c) */
-    nadir_atmos_indices_t indices;    /**< sil_f107_sfu, sil_f107a_sfu, sil_ap */
-    double atmos_n;                   /**< sil_atmos_n, Harris-Priester exponent */
+    /* the atmosphere of the run (the propagator's, and env_sil.h) */
+    nadir_atmos_indices_t indices;    /**< the run's space weather: the scenario's
+                                           f107, f107a, ap, each replaced by
+                                           sil_f107_sfu, sil_f107a_sfu, sil_ap
+                                           when given (= scn.cfg.atmos) */
+    double atmos_n;                   /**< sil_atmos_n, Harris-Priester exponent
+                                           (= scn.cfg.hp_exponent) */
     double env_period_s;              /**< sil_env_period_s: env refresh, s */
 
     /* flight module */
