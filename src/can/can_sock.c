@@ -112,9 +112,15 @@ int nadir_can_sock_send(nadir_can_sock_t *s, const nadir_can_frame_t *f)
     memset(&kf, 0, sizeof kf);
     kf.can_id = f->id & ((f->flags & NADIR_CAN_FLAG_EFF) ? CAN_EFF_MASK
                                                           : CAN_SFF_MASK);
-    if (f->flags & NADIR_CAN_FLAG_EFF) kf.can_id |= CAN_EFF_FLAG;
-    if (f->flags & NADIR_CAN_FLAG_RTR) kf.can_id |= CAN_RTR_FLAG;
-    if (f->flags & NADIR_CAN_FLAG_ERR) kf.can_id |= CAN_ERR_FLAG;
+    if (f->flags & NADIR_CAN_FLAG_EFF) {
+        kf.can_id |= CAN_EFF_FLAG;
+    }
+    if (f->flags & NADIR_CAN_FLAG_RTR) {
+        kf.can_id |= CAN_RTR_FLAG;
+    }
+    if (f->flags & NADIR_CAN_FLAG_ERR) {
+        kf.can_id |= CAN_ERR_FLAG;
+    }
     kf.can_dlc = f->dlc;
     memcpy(kf.data, f->data, 8);
     n = write(s->fd, &kf, sizeof kf);
@@ -131,10 +137,18 @@ int nadir_can_sock_send(nadir_can_sock_t *s, const nadir_can_frame_t *f)
 static uint32_t error_flags(const struct can_frame *kf)
 {
     uint32_t id = kf->can_id, b = 0;
-    if (id & CAN_ERR_BUSOFF) b |= NADIR_RW_BUS_OFF;
-    if (id & CAN_ERR_RESTARTED) b |= NADIR_RW_BUS_RESTARTED;
-    if (id & CAN_ERR_ACK) b |= NADIR_RW_BUS_NO_ACK;
-    if (id & CAN_ERR_TX_TIMEOUT) b |= NADIR_RW_BUS_TX_FAIL;
+    if (id & CAN_ERR_BUSOFF) {
+        b |= NADIR_RW_BUS_OFF;
+    }
+    if (id & CAN_ERR_RESTARTED) {
+        b |= NADIR_RW_BUS_RESTARTED;
+    }
+    if (id & CAN_ERR_ACK) {
+        b |= NADIR_RW_BUS_NO_ACK;
+    }
+    if (id & CAN_ERR_TX_TIMEOUT) {
+        b |= NADIR_RW_BUS_TX_FAIL;
+    }
     if (id & (CAN_ERR_PROT | CAN_ERR_BUSERROR | CAN_ERR_TRX)) {
         b |= NADIR_RW_BUS_PROTOCOL;
     }
@@ -212,7 +226,9 @@ int nadir_can_sock_recv(nadir_can_sock_t *s, nadir_can_frame_t *f,
     } else {
         f->id = kf.can_id & CAN_SFF_MASK;
     }
-    if (kf.can_id & CAN_RTR_FLAG) f->flags |= NADIR_CAN_FLAG_RTR;
+    if (kf.can_id & CAN_RTR_FLAG) {
+        f->flags |= NADIR_CAN_FLAG_RTR;
+    }
     f->dlc = kf.can_dlc;
     memcpy(f->data, kf.data, 8);
     return 1;

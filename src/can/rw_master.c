@@ -331,13 +331,27 @@ nadir_status_t nadir_rw_master_init(nadir_rw_master_t *m,
 uint32_t nadir_rw_master_map_wheel_faults(uint8_t wf)
 {
     uint32_t f = 0;
-    if (wf & NADIR_RWBUS_WF_OVERSPEED) f |= NADIR_WHEEL_FAULT_OVERSPEED;
-    if (wf & NADIR_RWBUS_WF_OVERTEMP) f |= NADIR_WHEEL_FAULT_OVERTEMP;
-    if (wf & NADIR_RWBUS_WF_STUCK) f |= NADIR_WHEEL_FAULT_STUCK;
-    if (wf & NADIR_RWBUS_WF_OVERCURRENT) f |= NADIR_WHEEL_FAULT_OVERCURRENT;
-    if (wf & NADIR_RWBUS_WF_CMD_TIMEOUT) f |= NADIR_WHEEL_FAULT_CMD_TIMEOUT;
-    if (wf & NADIR_RWBUS_WF_CMD_REJECTED) f |= NADIR_WHEEL_FAULT_BAD_FRAMES;
-    if (wf & NADIR_RWBUS_WF_BUS_PASSIVE) f |= NADIR_WHEEL_FAULT_BUS;
+    if (wf & NADIR_RWBUS_WF_OVERSPEED) {
+        f |= NADIR_WHEEL_FAULT_OVERSPEED;
+    }
+    if (wf & NADIR_RWBUS_WF_OVERTEMP) {
+        f |= NADIR_WHEEL_FAULT_OVERTEMP;
+    }
+    if (wf & NADIR_RWBUS_WF_STUCK) {
+        f |= NADIR_WHEEL_FAULT_STUCK;
+    }
+    if (wf & NADIR_RWBUS_WF_OVERCURRENT) {
+        f |= NADIR_WHEEL_FAULT_OVERCURRENT;
+    }
+    if (wf & NADIR_RWBUS_WF_CMD_TIMEOUT) {
+        f |= NADIR_WHEEL_FAULT_CMD_TIMEOUT;
+    }
+    if (wf & NADIR_RWBUS_WF_CMD_REJECTED) {
+        f |= NADIR_WHEEL_FAULT_BAD_FRAMES;
+    }
+    if (wf & NADIR_RWBUS_WF_BUS_PASSIVE) {
+        f |= NADIR_WHEEL_FAULT_BUS;
+    }
     /* UNDERVOLT has no bit of its own: it comes with an EMCY */
     return f;
 }

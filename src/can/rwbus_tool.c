@@ -27,9 +27,15 @@
 
 static int hexval(int c)
 {
-    if (c >= '0' && c <= '9') return c - '0';
-    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    if (c >= '0' && c <= '9') {
+        return c - '0';
+    }
+    if (c >= 'a' && c <= 'f') {
+        return c - 'a' + 10;
+    }
+    if (c >= 'A' && c <= 'F') {
+        return c - 'A' + 10;
+    }
     return -1;
 }
 
@@ -41,20 +47,29 @@ static int parse_candump(const char *line, nadir_can_frame_t *f)
     unsigned long id;
     size_t idlen;
     char *end;
-    if (p == NULL) return -1;
+    if (p == NULL) {
+        return -1;
+    }
     p++;
     while (*p == ' ') p++;
     while (*p != ' ' && *p != '\0') p++; /* interface */
     while (*p == ' ') p++;
     hash = strchr(p, '#');
-    if (hash == NULL || hash[1] == '#') return -1;
+    if (hash == NULL || hash[1] == '#') {
+        return -1;
+    }
     idlen = (size_t)(hash - p);
     id = strtoul(p, &end, 16);
-    if (end != hash || idlen == 0) return -1;
+    if (end != hash || idlen == 0) {
+        return -1;
+    }
     memset(f, 0, sizeof *f);
     if (idlen == 8) {
-        if (id & 0x20000000ul) f->flags |= NADIR_CAN_FLAG_ERR;
-        else f->flags |= NADIR_CAN_FLAG_EFF;
+        if (id & 0x20000000ul) {
+            f->flags |= NADIR_CAN_FLAG_ERR;
+        } else {
+            f->flags |= NADIR_CAN_FLAG_EFF;
+        }
         f->id = (uint32_t)(id & 0x1FFFFFFFul);
     } else {
         f->id = (uint32_t)id;
@@ -67,9 +82,13 @@ static int parse_candump(const char *line, nadir_can_frame_t *f)
     while (hexval(p[0]) >= 0 && hexval(p[1]) >= 0 && f->dlc < 8) {
         f->data[f->dlc++] = (uint8_t)(hexval(p[0]) * 16 + hexval(p[1]));
         p += 2;
-        if (*p == '.') p++;
+        if (*p == '.') {
+            p++;
+        }
     }
-    if (hexval(p[0]) >= 0) f->dlc = 9; /* more than 8 bytes: malformed */
+    if (hexval(p[0]) >= 0) {
+        f->dlc = 9; /* more than 8 bytes: malformed */
+    }
     return 0;
 }
 
@@ -86,8 +105,11 @@ static void print_msg(unsigned long line, const nadir_rwbus_msg_t *m)
         printf("NMT Command=%u TargetNode=%u\n", m->u.nmt.cs, m->u.nmt.target);
         break;
     case NADIR_RWBUS_SYNC:
-        if (m->u.sync.has_counter) printf("SYNC Counter=%u\n", m->u.sync.counter);
-        else printf("SYNC\n");
+        if (m->u.sync.has_counter) {
+            printf("SYNC Counter=%u\n", m->u.sync.counter);
+        } else {
+            printf("SYNC\n");
+        }
         break;
     case NADIR_RWBUS_EMCY:
         printf("RW%u_EMCY ErrorCode=%u ErrorRegister=%u WheelFaults=%u\n",
@@ -143,7 +165,9 @@ static int cmd_decode(int argc, char **argv)
         nadir_rwbus_msg_t m;
         nadir_rwbus_reject_t why;
         n++;
-        if (parse_candump(line, &f) != 0) continue;
+        if (parse_candump(line, &f) != 0) {
+            continue;
+        }
         frames++;
         if (nadir_rwbus_decode(&f, &m, &why, &st) == NADIR_OK) {
             ok++;
@@ -162,7 +186,9 @@ static int cmd_decode(int argc, char **argv)
         }
     }
     fprintf(stderr, "\n");
-    if (in != stdin) fclose(in);
+    if (in != stdin) {
+        fclose(in);
+    }
     return 0;
 }
 
@@ -388,13 +414,19 @@ static int cmd_load(int argc, char **argv)
     int a;
     for (a = 2; a + 1 < argc; a += 2) {
         double v = strtod(argv[a + 1], NULL);
-        if (strcmp(argv[a], "-n") == 0) wheels = v;
-        else if (strcmp(argv[a], "--status-hz") == 0) status_hz = v;
-        else if (strcmp(argv[a], "--cmd-hz") == 0) cmd_hz = v;
-        else if (strcmp(argv[a], "--hk-hz") == 0) hk_hz = v;
-        else if (strcmp(argv[a], "--hb-hz") == 0) hb_hz = v;
-        else if (strcmp(argv[a], "--sync-hz") == 0) sync_hz = v;
-        else {
+        if (strcmp(argv[a], "-n") == 0) {
+            wheels = v;
+        } else if (strcmp(argv[a], "--status-hz") == 0) {
+            status_hz = v;
+        } else if (strcmp(argv[a], "--cmd-hz") == 0) {
+            cmd_hz = v;
+        } else if (strcmp(argv[a], "--hk-hz") == 0) {
+            hk_hz = v;
+        } else if (strcmp(argv[a], "--hb-hz") == 0) {
+            hb_hz = v;
+        } else if (strcmp(argv[a], "--sync-hz") == 0) {
+            sync_hz = v;
+        } else {
             fprintf(stderr, "nadir-rwbus load: unknown option %s\n", argv[a]);
             return 2;
         }
@@ -457,7 +489,9 @@ static int parse_list(const char *s, double v[], size_t n)
     char *end;
     while (i < n && *s != '\0') {
         v[i++] = strtod(s, &end);
-        if (end == s) return -1;
+        if (end == s) {
+            return -1;
+        }
         s = *end == ',' ? end + 1 : end;
     }
     for (; i < n && i > 0; i++) v[i] = v[i - 1];
@@ -492,23 +526,31 @@ static int cmd_master(int argc, char **argv)
         if (strcmp(o, "--sync") == 0) { cfg.use_sync = 1; continue; }
         if (v == NULL) { bad = 1; break; }
         a++;
-        if (strcmp(o, "-n") == 0) n = (size_t)strtoul(v, NULL, 10);
-        else if (strcmp(o, "--duration") == 0) duration = strtod(v, NULL);
-        else if (strcmp(o, "--rate") == 0) rate = strtod(v, NULL);
-        else if (strcmp(o, "--timeout") == 0) cmd.timeout_s = strtod(v, NULL);
-        else if (strcmp(o, "--speed") == 0) {
+        if (strcmp(o, "-n") == 0) {
+            n = (size_t)strtoul(v, NULL, 10);
+        } else if (strcmp(o, "--duration") == 0) {
+            duration = strtod(v, NULL);
+        } else if (strcmp(o, "--rate") == 0) {
+            rate = strtod(v, NULL);
+        } else if (strcmp(o, "--timeout") == 0) {
+            cmd.timeout_s = strtod(v, NULL);
+        } else if (strcmp(o, "--speed") == 0) {
             mode = NADIR_WHEEL_MODE_SPEED;
             bad |= parse_list(v, sp, NADIR_MAX_WHEELS);
         } else if (strcmp(o, "--torque") == 0) {
             mode = NADIR_WHEEL_MODE_TORQUE;
             bad |= parse_list(v, sp, NADIR_MAX_WHEELS);
-        } else bad = 1;
+        } else {
+            bad = 1;
+        }
     }
     if (bad || n < 1 || n > NADIR_MAX_WHEELS || !(rate > 0.0) || rate > 1000.0) {
         fprintf(stderr, "nadir-rwbus master: bad arguments\n");
         return 2;
     }
-    if (cfg.use_sync) cfg.status_period_ns = (uint64_t)(1e9 / rate);
+    if (cfg.use_sync) {
+        cfg.status_period_ns = (uint64_t)(1e9 / rate);
+    }
     rc = nadir_can_wheels_open_cfg(&cw, argv[2], n, &cfg, &wif);
     if (rc < 0) {
         fprintf(stderr, "nadir-rwbus master: %s: %s\n", argv[2], strerror(-rc));
@@ -526,7 +568,9 @@ static int cmd_master(int argc, char **argv)
         wif.poll(wif.ctx, now, st, n);
         cmd.seq++;
         rc = wif.command(wif.ctx, &cmd, now);
-        if (rc < 0 && !quiet) printf("command: %s\n", strerror(-rc));
+        if (rc < 0 && !quiet) {
+            printf("command: %s\n", strerror(-rc));
+        }
         ne = nadir_can_wheels_events(&cw, ev, 16);
         for (k = 0; k < ne && !quiet; k++) {
             printf("%.3f event node %u kind %u code 0x%04x faults 0x%04x\n",
@@ -551,7 +595,9 @@ static int cmd_master(int argc, char **argv)
     for (i = 0; i < n; i++) {
         printf("wheel %zu %s speed %.4f rad/s faults 0x%04x\n", i + 1,
                state_name(st[i].state), st[i].speed_rad_s, (unsigned)st[i].faults);
-        if (st[i].state != NADIR_WHEEL_STATE_OP || st[i].faults != 0) rc = 1;
+        if (st[i].state != NADIR_WHEEL_STATE_OP || st[i].faults != 0) {
+            rc = 1;
+        }
     }
     nadir_can_wheels_close(&cw);
     return rc;
@@ -559,11 +605,21 @@ static int cmd_master(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
-    if (argc >= 2 && strcmp(argv[1], "decode") == 0) return cmd_decode(argc, argv);
-    if (argc >= 2 && strcmp(argv[1], "dbc") == 0) return cmd_dbc();
-    if (argc >= 2 && strcmp(argv[1], "load") == 0) return cmd_load(argc, argv);
-    if (argc >= 2 && strcmp(argv[1], "sample") == 0) return cmd_sample();
-    if (argc >= 2 && strcmp(argv[1], "master") == 0) return cmd_master(argc, argv);
+    if (argc >= 2 && strcmp(argv[1], "decode") == 0) {
+        return cmd_decode(argc, argv);
+    }
+    if (argc >= 2 && strcmp(argv[1], "dbc") == 0) {
+        return cmd_dbc();
+    }
+    if (argc >= 2 && strcmp(argv[1], "load") == 0) {
+        return cmd_load(argc, argv);
+    }
+    if (argc >= 2 && strcmp(argv[1], "sample") == 0) {
+        return cmd_sample();
+    }
+    if (argc >= 2 && strcmp(argv[1], "master") == 0) {
+        return cmd_master(argc, argv);
+    }
     fprintf(stderr,
             "usage: nadir-rwbus decode [CANDUMP_LOG] | dbc | sample | load [-n N] "
             "[--status-hz F] [--cmd-hz F] [--hk-hz F] [--hb-hz F] [--sync-hz F] | "
