@@ -36,13 +36,14 @@ NADIR_CFLAGS := $(WARN) $(CFLAGS) $(DEPFLAGS) -Iinclude
 # One library per layer; a layer's compile line has the -I of the layers
 # below it and its own, nothing else (tools/check-deps.sh checks the
 # includes and the archives against the same graph):
-#   core (include/) <- {scenario, wheel, rwbus, clock}
+#   core (include/) <- adapter (the error convention, header only)
+#                   <- {scenario, wheel, rwbus, clock}
 #                   <- {cli, can, lcm} <- fsw <- sim
 CORE_SRC := $(sort $(wildcard src/core/*.c))
 CORE_OBJ := $(CORE_SRC:src/core/%.c=$(B)/obj/core/%.o)
 SCN_SRC  := $(sort $(wildcard src/scenario/*.c))
 SCN_OBJ  := $(SCN_SRC:src/scenario/%.c=$(B)/obj/scenario/%.o)
-SCN_INC  := -Isrc/scenario
+SCN_INC  := -Isrc/adapter -Isrc/scenario
 CLI_SRC  := $(sort $(filter-out src/cli/main.c,$(wildcard src/cli/*.c)))
 CLI_OBJ  := $(CLI_SRC:src/cli/%.c=$(B)/obj/cli/%.o)
 CLI_INC  := $(SCN_INC) -Isrc/cli
@@ -67,9 +68,9 @@ all: $(B)/libnadir.a $(B)/libnadir_scenario.a $(B)/libnadir_cli.a $(B)/bin/nadir
 
 $(B)/obj/core/%.o: src/core/%.c $(wildcard include/nadir/*.h) | $(B)/obj/core
 	$(CC) $(NADIR_CFLAGS) -fstack-usage -c $< -o $@
-$(B)/obj/scenario/%.o: src/scenario/%.c $(wildcard include/nadir/*.h src/scenario/*.h) | $(B)/obj/scenario
+$(B)/obj/scenario/%.o: src/scenario/%.c $(wildcard include/nadir/*.h src/adapter/*.h src/scenario/*.h) | $(B)/obj/scenario
 	$(CC) $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L $(SCN_INC) -c $< -o $@
-$(B)/obj/cli/%.o: src/cli/%.c $(wildcard include/nadir/*.h src/scenario/*.h src/cli/*.h) | $(B)/obj/cli
+$(B)/obj/cli/%.o: src/cli/%.c $(wildcard include/nadir/*.h src/adapter/*.h src/scenario/*.h src/cli/*.h) | $(B)/obj/cli
 	$(CC) $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L $(CLI_INC) -c $< -o $@
 
 $(B)/libnadir.a: $(CORE_OBJ)

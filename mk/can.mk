@@ -17,13 +17,13 @@
 # layers (the Makefile's graph): rwbus (codec and link, src/rwbus/, pure
 # C99) <- can (master, SocketCAN, driver: also the wheel interface) <- the
 # emulator (sim/rw_emu: the codec, the link and the SocketCAN transport)
-RWBUS_INC := -Isrc/rwbus
+RWBUS_INC := -Isrc/adapter -Isrc/rwbus
 CAN_INC := -Isrc/wheel $(RWBUS_INC) -Isrc/can
 EMU_INC := $(CAN_INC) -Isim/rw_emu
 RWBUS_CFLAGS := $(NADIR_CFLAGS) $(RWBUS_INC)
 CAN_CFLAGS := $(NADIR_CFLAGS) -D_DEFAULT_SOURCE $(CAN_INC)
 EMU_CFLAGS := $(NADIR_CFLAGS) -D_DEFAULT_SOURCE $(EMU_INC)
-RWBUS_HDR := $(wildcard src/rwbus/*.h include/nadir/*.h)
+RWBUS_HDR := $(wildcard src/adapter/*.h src/rwbus/*.h include/nadir/*.h)
 CAN_HDR := $(wildcard src/can/*.h src/wheel/*.h) $(RWBUS_HDR)
 EMU_HDR := $(wildcard sim/rw_emu/*.h) $(CAN_HDR)
 RWBUS_LIB_OBJ := $(B)/obj/rwbus/rwbus.o

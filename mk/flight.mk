@@ -51,7 +51,7 @@ FL_CORE_TNAMES := $(FL_CORE_TESTS:tests/%.c=%)
 FL_CLI_SH := $(wildcard tests/test_cli*.sh)
 # Our C code for cppcheck: the core, the CLI and, when they are there, the
 # LCM bridge, the flight module, the CAN bus and the simulators.
-FL_OUR_DIRS := $(wildcard src/core src/scenario src/cli src/clock src/rwbus src/lcm src/fsw src/can \
+FL_OUR_DIRS := $(wildcard src/core src/adapter src/scenario src/cli src/clock src/rwbus src/lcm src/fsw src/can \
                  sim/rw_emu sim/ctrl sim/run)
 
 # A nested make (a sanitizer or cross build of the same tree) adds nothing.
@@ -163,10 +163,10 @@ $(FL_FZ)/obj/core/%.o: src/core/%.c $(wildcard include/nadir/*.h src/core/*.h)
 $(FL_FZ)/obj/scenario/%.o: src/scenario/%.c $(wildcard include/nadir/*.h src/scenario/*.h)
 	@mkdir -p $(@D)
 	$(CLANG) $(FL_FZ_CFLAGS:-fsanitize=fuzzer,%=-fsanitize=fuzzer-no-link,%) \
-	    -D_POSIX_C_SOURCE=200809L -Isrc/scenario $(DEPFLAGS) -c $< -o $@
+	    -D_POSIX_C_SOURCE=200809L -Isrc/adapter -Isrc/scenario $(DEPFLAGS) -c $< -o $@
 FL_FUZZERS := $(FL_FZ)/fuzz_scenario $(FL_FZ)/fuzz_gfc
 $(FL_FZ)/fuzz_scenario: tests/fuzz/fuzz_scenario.c $(FL_FZ_CORE) $(SCN_SRC:src/scenario/%.c=$(FL_FZ)/obj/scenario/%.o)
-	$(CLANG) $(FL_FZ_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/scenario \
+	$(CLANG) $(FL_FZ_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/adapter -Isrc/scenario \
 	    -DFUZZ_DATA_DIR='"$(CURDIR)/tests/data/gravity"' $^ -lm -o $@
 $(FL_FZ)/fuzz_gfc: tests/fuzz/fuzz_gfc.c $(FL_FZ_CORE)
 	$(CLANG) $(FL_FZ_CFLAGS) $^ -lm -o $@
@@ -174,9 +174,9 @@ $(FL_FZ)/fuzz_gfc: tests/fuzz/fuzz_gfc.c $(FL_FZ_CORE)
 ifneq ($(wildcard src/rwbus/rwbus.c src/can/rw_master.c),)
 FL_FUZZERS += $(FL_FZ)/fuzz_can
 $(FL_FZ)/fuzz_can: tests/fuzz/fuzz_can.c src/rwbus/rwbus.c src/can/rw_master.c \
-                   $(wildcard src/rwbus/*.h src/can/*.h src/wheel/*.h include/nadir/*.h)
+                   $(wildcard src/adapter/*.h src/rwbus/*.h src/can/*.h src/wheel/*.h include/nadir/*.h)
 	@mkdir -p $(@D)
-	$(CLANG) $(FL_FZ_CFLAGS) -D_DEFAULT_SOURCE -Isrc/wheel -Isrc/rwbus -Isrc/can \
+	$(CLANG) $(FL_FZ_CFLAGS) -D_DEFAULT_SOURCE -Isrc/adapter -Isrc/wheel -Isrc/rwbus -Isrc/can \
 	    $(filter %.c,$^) -lm -o $@
 endif
 # the LCM command check, once it and lcm-gen are there: lcm-gen's C as
@@ -198,7 +198,7 @@ $(FL_FZ)/obj/lcm/cmd_check.o: src/lcm/cmd_check.c $(FL_LCMGEN_STAMP) \
                               $(wildcard src/lcm/*.h src/wheel/*.h include/nadir/*.h)
 	@mkdir -p $(@D)
 	$(CLANG) $(FL_FZ_CFLAGS:-fsanitize=fuzzer,%=-fsanitize=fuzzer-no-link,%) \
-	    -D_POSIX_C_SOURCE=200809L -Isrc/wheel -Isrc/lcm -isystem $(FL_LCMGEN_C) \
+	    -D_POSIX_C_SOURCE=200809L -Isrc/adapter -Isrc/wheel -Isrc/lcm -isystem $(FL_LCMGEN_C) \
 	    $$(pkg-config --cflags lcm) $(DEPFLAGS) -c $< -o $@
 $(FL_FZ)/obj/lcm/cmd_auth.o: src/lcm/cmd_auth.c $(FL_LCMGEN_STAMP) $(wildcard src/lcm/*.h)
 	@mkdir -p $(@D)
@@ -206,7 +206,7 @@ $(FL_FZ)/obj/lcm/cmd_auth.o: src/lcm/cmd_auth.c $(FL_LCMGEN_STAMP) $(wildcard sr
 	    -D_POSIX_C_SOURCE=200809L -Isrc/lcm -isystem $(FL_LCMGEN_C) $(DEPFLAGS) -c $< -o $@
 $(FL_FZ)/fuzz_lcm_cmd: tests/fuzz/fuzz_lcm_cmd.c $(FL_FZ)/obj/lcm/cmd_check.o \
                        $(FL_FZ)/obj/lcm/cmd_auth.o $(FL_FZ_LCMGEN)
-	$(CLANG) $(FL_FZ_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/wheel -Isrc/lcm \
+	$(CLANG) $(FL_FZ_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/adapter -Isrc/wheel -Isrc/lcm \
 	    -isystem $(FL_LCMGEN_C) $$(pkg-config --cflags lcm) $^ -lsodium -lm -o $@
 endif
 $(FL)/t/fuzz-smoke: $(FL_FUZZERS) FORCE
@@ -217,7 +217,7 @@ fuzz: $(FL_FUZZERS)
 fuzz-seeds: $(FL_LCMGEN_STAMP)
 	@mkdir -p $(FL_FZ) tests/fuzz/corpus/can tests/fuzz/corpus/lcm_cmd
 	$(CC) -std=gnu99 -w -O1 -c $(FL_LCMGEN_C)/nadir_wheel_command_t.c -o $(FL_FZ)/seed_wct.o
-	$(CC) $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/wheel -Isrc/rwbus -Isrc/lcm \
+	$(CC) $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L -Isrc/adapter -Isrc/wheel -Isrc/rwbus -Isrc/lcm \
 	    -isystem $(FL_LCMGEN_C) $$(pkg-config --cflags lcm) tests/fuzz/make_seeds.c \
 	    src/rwbus/rwbus.c $(FL_FZ)/seed_wct.o -lm -o $(FL_FZ)/make_seeds
 	$(FL_FZ)/make_seeds tests/fuzz/corpus/can tests/fuzz/corpus/lcm_cmd

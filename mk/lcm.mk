@@ -35,14 +35,14 @@ LCMGEN_CFLAGS := -std=gnu99 $(CFLAGS) $(DEPFLAGS) -w $(LCM_PKG_CFLAGS)
 # headers, and per layer (the Makefile's graph) the -I of the layers below
 LCM_BASE_CFLAGS := $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L -isystem $(LCMGEN_C) $(LCM_PKG_CFLAGS)
 CLOCK_INC := -Isrc/clock
-LCM_INC   := -Isrc/wheel -Isrc/lcm
+LCM_INC   := -Isrc/adapter -Isrc/wheel -Isrc/lcm
 FSW_INC   := $(SCN_INC) -Isrc/wheel -Isrc/rwbus -Isrc/can -Isrc/lcm $(CLOCK_INC) -Isrc/fsw
 SIM_INC   := $(FSW_INC) -Isim/ctrl -Isim/run
 CLOCK_CFLAGS := $(NADIR_CFLAGS) -D_POSIX_C_SOURCE=200809L $(CLOCK_INC)
 LCM_OWN_CFLAGS := $(LCM_BASE_CFLAGS) $(LCM_INC)
 FSW_CFLAGS := $(LCM_BASE_CFLAGS) $(FSW_INC)
 SIM_CFLAGS := $(LCM_BASE_CFLAGS) $(SIM_INC)
-LCM_OWN_HDR := $(wildcard include/nadir/*.h src/scenario/*.h src/wheel/*.h src/rwbus/*.h \
+LCM_OWN_HDR := $(wildcard include/nadir/*.h src/adapter/*.h src/scenario/*.h src/wheel/*.h src/rwbus/*.h \
                  src/can/*.h src/lcm/*.h src/clock/*.h src/fsw/*.h sim/ctrl/*.h sim/run/*.h)
 
 CLOCK_OBJ := $(patsubst src/clock/%.c,$(B)/obj/clock/%.o,$(wildcard src/clock/*.c))

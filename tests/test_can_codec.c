@@ -4,6 +4,7 @@
  * a property test: any frame the decoder accepts re-encodes to the same
  * bytes.
  */
+#include <errno.h>
 #include <stdint.h>
 #include <string.h>
 
@@ -35,13 +36,13 @@ static void expect_reject(nadir_can_frame_t f, nadir_rwbus_reject_t want,
     nadir_rwbus_stats_t s;
     nadir_rwbus_msg_t m, keep;
     nadir_rwbus_reject_t why = NADIR_RWBUS_N_REJ;
-    nadir_status_t st;
+    int st;
     memset(&s, 0, sizeof s);
     memset(&m, 0x5A, sizeof m);
     keep = m;
     st = nadir_rwbus_decode(&f, &m, &why, &s);
     if (why != want || s.rejected[want] != 1 ||
-        st != (want == NADIR_RWBUS_REJ_RANGE ? NADIR_ERANGE : NADIR_EINVAL) ||
+        st != (want == NADIR_RWBUS_REJ_RANGE ? -ERANGE : -EINVAL) ||
         memcmp(&m, &keep, sizeof m) != 0) {
         printf("     line %d: id 0x%03X dlc %u: got %s (%d), want %s\n", line,
                (unsigned)f.id, f.dlc, nadir_rwbus_reject_str(why), (int)st,
@@ -100,8 +101,8 @@ static int round_trip(const nadir_rwbus_msg_t *m, nadir_rwbus_msg_t *back,
 {
     nadir_rwbus_stats_t s;
     memset(&s, 0, sizeof s);
-    if (nadir_rwbus_encode(m, f) != NADIR_OK) return 0;
-    if (nadir_rwbus_decode(f, back, NULL, &s) != NADIR_OK) return 0;
+    if (nadir_rwbus_encode(m, f) != 0) return 0;
+    if (nadir_rwbus_decode(f, back, NULL, &s) != 0) return 0;
     return back->kind == m->kind && back->node == m->node &&
            s.accepted[m->kind] == 1;
 }
@@ -283,55 +284,55 @@ static void test_encode_errors(void)
         CHECK_EQ_INT(nadir_rwbus_encode(&mm_, &f), (want)); \
         CHECK(memcmp(&f, &keep, sizeof f) == 0); } while (0)
     m = msg_status(1, 0, 0, 0, 0, 0);
-    CHECK_EQ_INT(nadir_rwbus_encode(NULL, &f), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_rwbus_encode(&m, NULL), NADIR_EINVAL);
-    ENC_FAILS(msg_status(0, 0, 0, 0, 0, 0), NADIR_EINVAL);
-    ENC_FAILS(msg_status(NADIR_MAX_WHEELS + 1, 0, 0, 0, 0, 0), NADIR_EINVAL);
-    ENC_FAILS(msg_status(1, 800.00005, 0, 0, 0, 0), NADIR_ERANGE);
-    ENC_FAILS(msg_status(1, -800.00005, 0, 0, 0, 0), NADIR_ERANGE);
-    ENC_FAILS(msg_status(1, 1e30, 0, 0, 0, 0), NADIR_ERANGE);
-    ENC_FAILS(msg_status(1, nan_, 0, 0, 0, 0), NADIR_EINVAL);
-    ENC_FAILS(msg_status(1, inf, 0, 0, 0, 0), NADIR_EINVAL);
-    ENC_FAILS(msg_status(1, 0, 20.0005, 0, 0, 0), NADIR_ERANGE);
-    ENC_FAILS(msg_status(1, 0, -20.0005, 0, 0, 0), NADIR_ERANGE);
-    ENC_FAILS(msg_status(1, 0, -inf, 0, 0, 0), NADIR_EINVAL);
-    ENC_FAILS(msg_status(1, 0, 0, 0, 4, 0), NADIR_ERANGE);
-    ENC_FAILS(msg_cmd(1, 4, 0, 0, 1.0), NADIR_ERANGE);
-    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_SPEED, 0, 800.00005, 1.0), NADIR_ERANGE);
-    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_SPEED, 0, nan_, 1.0), NADIR_EINVAL);
-    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_TORQUE, 0, 0.3000005, 1.0), NADIR_ERANGE);
-    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_TORQUE, 0, -0.3000005, 1.0), NADIR_ERANGE);
-    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_IDLE, 0, 1e-9, 1.0), NADIR_ERANGE);
-    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_BRAKE, 0, -1.0, 1.0), NADIR_ERANGE);
-    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_IDLE, 0, 0, 0.0004), NADIR_ERANGE);
-    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_IDLE, 0, 0, 0.0), NADIR_ERANGE);
-    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_IDLE, 0, 0, 65.5355), NADIR_ERANGE);
-    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_IDLE, 0, 0, -1.0), NADIR_ERANGE);
-    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_IDLE, 0, 0, inf), NADIR_EINVAL);
-    ENC_FAILS(msg_hk(1, -100.005, 28, 0, 0, 0), NADIR_ERANGE);
-    ENC_FAILS(msg_hk(1, 200.005, 28, 0, 0, 0), NADIR_ERANGE);
-    ENC_FAILS(msg_hk(1, nan_, 28, 0, 0, 0), NADIR_EINVAL);
-    ENC_FAILS(msg_hk(1, 20, -0.0006, 0, 0, 0), NADIR_ERANGE);
-    ENC_FAILS(msg_hk(1, 20, 60.0005, 0, 0, 0), NADIR_ERANGE);
-    ENC_FAILS(msg_hk(1, 20, 28, 0.300005, 0, 0), NADIR_ERANGE);
-    ENC_FAILS(msg_hk(1, 20, 28, -0.300005, 0, 0), NADIR_ERANGE);
-    ENC_FAILS(msg_hk(1, 20, 28, inf, 0, 0), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_rwbus_encode(NULL, &f), -EINVAL);
+    CHECK_EQ_INT(nadir_rwbus_encode(&m, NULL), -EINVAL);
+    ENC_FAILS(msg_status(0, 0, 0, 0, 0, 0), -EINVAL);
+    ENC_FAILS(msg_status(NADIR_MAX_WHEELS + 1, 0, 0, 0, 0, 0), -EINVAL);
+    ENC_FAILS(msg_status(1, 800.00005, 0, 0, 0, 0), -ERANGE);
+    ENC_FAILS(msg_status(1, -800.00005, 0, 0, 0, 0), -ERANGE);
+    ENC_FAILS(msg_status(1, 1e30, 0, 0, 0, 0), -ERANGE);
+    ENC_FAILS(msg_status(1, nan_, 0, 0, 0, 0), -EINVAL);
+    ENC_FAILS(msg_status(1, inf, 0, 0, 0, 0), -EINVAL);
+    ENC_FAILS(msg_status(1, 0, 20.0005, 0, 0, 0), -ERANGE);
+    ENC_FAILS(msg_status(1, 0, -20.0005, 0, 0, 0), -ERANGE);
+    ENC_FAILS(msg_status(1, 0, -inf, 0, 0, 0), -EINVAL);
+    ENC_FAILS(msg_status(1, 0, 0, 0, 4, 0), -ERANGE);
+    ENC_FAILS(msg_cmd(1, 4, 0, 0, 1.0), -ERANGE);
+    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_SPEED, 0, 800.00005, 1.0), -ERANGE);
+    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_SPEED, 0, nan_, 1.0), -EINVAL);
+    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_TORQUE, 0, 0.3000005, 1.0), -ERANGE);
+    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_TORQUE, 0, -0.3000005, 1.0), -ERANGE);
+    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_IDLE, 0, 1e-9, 1.0), -ERANGE);
+    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_BRAKE, 0, -1.0, 1.0), -ERANGE);
+    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_IDLE, 0, 0, 0.0004), -ERANGE);
+    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_IDLE, 0, 0, 0.0), -ERANGE);
+    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_IDLE, 0, 0, 65.5355), -ERANGE);
+    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_IDLE, 0, 0, -1.0), -ERANGE);
+    ENC_FAILS(msg_cmd(1, NADIR_RWBUS_MODE_IDLE, 0, 0, inf), -EINVAL);
+    ENC_FAILS(msg_hk(1, -100.005, 28, 0, 0, 0), -ERANGE);
+    ENC_FAILS(msg_hk(1, 200.005, 28, 0, 0, 0), -ERANGE);
+    ENC_FAILS(msg_hk(1, nan_, 28, 0, 0, 0), -EINVAL);
+    ENC_FAILS(msg_hk(1, 20, -0.0006, 0, 0, 0), -ERANGE);
+    ENC_FAILS(msg_hk(1, 20, 60.0005, 0, 0, 0), -ERANGE);
+    ENC_FAILS(msg_hk(1, 20, 28, 0.300005, 0, 0), -ERANGE);
+    ENC_FAILS(msg_hk(1, 20, 28, -0.300005, 0, 0), -ERANGE);
+    ENC_FAILS(msg_hk(1, 20, 28, inf, 0, 0), -EINVAL);
     m.kind = NADIR_RWBUS_HEARTBEAT; m.node = 1; m.u.hb.state = 0x01;
-    ENC_FAILS(m, NADIR_ERANGE);
+    ENC_FAILS(m, -ERANGE);
     m.u.hb.state = NADIR_RWBUS_HB_OP; m.node = 0;
-    ENC_FAILS(m, NADIR_EINVAL);
+    ENC_FAILS(m, -EINVAL);
     m.kind = NADIR_RWBUS_EMCY; m.node = 0;
-    ENC_FAILS(m, NADIR_EINVAL);
+    ENC_FAILS(m, -EINVAL);
     m.kind = NADIR_RWBUS_NMT; m.u.nmt.cs = 0x03; m.u.nmt.target = 0;
-    ENC_FAILS(m, NADIR_ERANGE);
+    ENC_FAILS(m, -ERANGE);
     m.u.nmt.cs = NADIR_RWBUS_NMT_START; m.u.nmt.target = 128;
-    ENC_FAILS(m, NADIR_ERANGE);
+    ENC_FAILS(m, -ERANGE);
     m.kind = NADIR_RWBUS_SYNC; m.u.sync.has_counter = 1; m.u.sync.counter = 0;
-    ENC_FAILS(m, NADIR_ERANGE);
+    ENC_FAILS(m, -ERANGE);
     m.u.sync.counter = 241;
-    ENC_FAILS(m, NADIR_ERANGE);
+    ENC_FAILS(m, -ERANGE);
     m.kind = NADIR_RWBUS_N_KINDS;
-    ENC_FAILS(m, NADIR_EINVAL);
+    ENC_FAILS(m, -EINVAL);
 #undef ENC_FAILS
 }
 
@@ -345,8 +346,8 @@ static void test_decode_rejects(void)
     unsigned dlc, id;
     /* NULL */
     f = frame(0x181, 8, ok_status);
-    CHECK_EQ_INT(nadir_rwbus_decode(NULL, &m, NULL, NULL), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_rwbus_decode(&f, NULL, NULL, NULL), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_rwbus_decode(NULL, &m, NULL, NULL), -EINVAL);
+    CHECK_EQ_INT(nadir_rwbus_decode(&f, NULL, NULL, NULL), -EINVAL);
     /* FORMAT */
     f = frame(0x181, 8, ok_status); f.flags = NADIR_CAN_FLAG_EFF;
     REJECT(f, NADIR_RWBUS_REJ_FORMAT);
@@ -400,7 +401,7 @@ static void test_decode_rejects(void)
     REJECT(frame(0x181, 8, d), NADIR_RWBUS_REJ_RANGE);
     memset(d, 0, 8); d[0] = 0x00; d[1] = 0x12; d[2] = 0x7A;   /* 8000000 ok */
     f = frame(0x181, 8, d);
-    CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, NULL, NULL), NADIR_OK);
+    CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, NULL, NULL), 0);
     CHECK_NEAR(m.u.status.speed_rad_s, 800.0, 0.0);
     memset(d, 0, 8); d[3] = 0x21; d[4] = 0x4E;                 /* 20001 mA */
     REJECT(frame(0x181, 8, d), NADIR_RWBUS_REJ_RANGE);
@@ -442,7 +443,7 @@ static void test_decode_rejects(void)
         d[0] = (uint8_t)id;
         f = frame(0x701, 1, d);
         if (valid) {
-            CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, NULL, NULL), NADIR_OK);
+            CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, NULL, NULL), 0);
         } else {
             REJECT(f, NADIR_RWBUS_REJ_RANGE);
         }
@@ -450,13 +451,13 @@ static void test_decode_rejects(void)
         d[1] = 0;
         f = frame(0x000, 2, d);
         if (valid) {
-            CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, NULL, NULL), NADIR_OK);
+            CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, NULL, NULL), 0);
         } else {
             REJECT(f, NADIR_RWBUS_REJ_RANGE);
         }
         f = frame(0x080, 1, d);
         if (id >= 1 && id <= 240) {
-            CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, NULL, NULL), NADIR_OK);
+            CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, NULL, NULL), 0);
         } else {
             REJECT(f, NADIR_RWBUS_REJ_RANGE);
         }
@@ -465,7 +466,7 @@ static void test_decode_rejects(void)
     REJECT(frame(0x000, 2, d), NADIR_RWBUS_REJ_RANGE);
     d[1] = 127;
     f = frame(0x000, 2, d);
-    CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, NULL, NULL), NADIR_OK);
+    CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, NULL, NULL), 0);
     /* RESERVED */
     memset(d, 0, 8); d[6] = 0x10;
     REJECT(frame(0x181, 8, d), NADIR_RWBUS_REJ_RESERVED);
@@ -486,19 +487,19 @@ static void test_stats(void)
     int i;
     memset(&s, 0, sizeof s);
     for (i = 0; i < 3; i++) {
-        CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, &why, &s), NADIR_OK);
+        CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, &why, &s), 0);
     }
     CHECK_EQ_INT(why, NADIR_RWBUS_N_REJ); /* untouched on success */
     CHECK_EQ_INT(s.accepted[NADIR_RWBUS_STATUS], 3);
     f.dlc = 2;
-    CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, NULL, &s), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, NULL, &s), -EINVAL);
     CHECK_EQ_INT(s.rejected[NADIR_RWBUS_REJ_DLC], 1);
     /* counters saturate */
     s.rejected[NADIR_RWBUS_REJ_DLC] = UINT32_MAX;
     s.accepted[NADIR_RWBUS_STATUS] = UINT32_MAX;
-    CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, NULL, &s), NADIR_EINVAL);
+    CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, NULL, &s), -EINVAL);
     f.dlc = 8;
-    CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, NULL, &s), NADIR_OK);
+    CHECK_EQ_INT(nadir_rwbus_decode(&f, &m, NULL, &s), 0);
     CHECK(s.rejected[NADIR_RWBUS_REJ_DLC] == UINT32_MAX);
     CHECK(s.accepted[NADIR_RWBUS_STATUS] == UINT32_MAX);
     /* names */
@@ -537,9 +538,9 @@ static void test_property(void)
         if ((r >> 24) % 3u == 0) { /* make small fields plausible */
             f.data[0] &= 0x03; f.data[6] &= 0x03; f.data[2] &= 0x0F;
         }
-        if (nadir_rwbus_decode(&f, &m, NULL, NULL) == NADIR_OK) {
+        if (nadir_rwbus_decode(&f, &m, NULL, NULL) == 0) {
             accepted++;
-            if (nadir_rwbus_encode(&m, &g) != NADIR_OK || !same_payload(&f, &g)) {
+            if (nadir_rwbus_encode(&m, &g) != 0 || !same_payload(&f, &g)) {
                 bad++;
             }
         }

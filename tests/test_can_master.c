@@ -158,7 +158,7 @@ static void setup(size_t n, const nadir_rw_master_cfg_t *cfg, int sync_mode)
     bus.now = 1000 * MS;
     bus.nn = n;
     CHECK_EQ_INT(nadir_rw_master_init(&bus.m, cfg, n, master_tx, &bus, bus.now),
-                 NADIR_OK);
+                 0);
     rw_node_default_cfg(&nc);
     nc.sync_mode = sync_mode;
     for (i = 0; i < n; i++) {
@@ -247,7 +247,7 @@ static void test_adopt_running(void)
     setup(2, NULL, 0);
     run_ms(50);
     CHECK_EQ_INT(nadir_rw_master_init(&bus.m, NULL, 2, master_tx, &bus, bus.now),
-                 NADIR_OK);
+                 0);
     bus.master_tx = 0;
     t = until_state(1, NADIR_WHEEL_STATE_OP, 200);
     CHECK(t >= 0 && t <= 11);
@@ -584,16 +584,16 @@ static void test_foreign_frames(void)
     run_ms(10);
     /* a wheel with node id 3 (not configured) */
     m.kind = NADIR_RWBUS_HEARTBEAT; m.node = 3; m.u.hb.state = NADIR_RWBUS_HB_OP;
-    CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), NADIR_OK);
+    CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), 0);
     nadir_rw_master_rx(&bus.m, &f, bus.now);
     CHECK_EQ_INT(bus.m.c.unconfigured, 1);
     /* another master's command, NMT and SYNC */
     m.kind = NADIR_RWBUS_CMD; m.node = 1; m.u.cmd.mode = 0; m.u.cmd.seq = 0;
     m.u.cmd.setpoint = 0; m.u.cmd.timeout_s = 1;
-    CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), NADIR_OK);
+    CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), 0);
     nadir_rw_master_rx(&bus.m, &f, bus.now);
     m.kind = NADIR_RWBUS_SYNC; m.u.sync.has_counter = 0;
-    CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), NADIR_OK);
+    CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), 0);
     nadir_rw_master_rx(&bus.m, &f, bus.now);
     CHECK_EQ_INT(bus.m.c.foreign, 2);
     CHECK_EQ_INT(bus.m.c.foreign_cmd, 1);
@@ -629,14 +629,14 @@ static void test_errors(void)
     unsigned k;
     nadir_rw_master_default_cfg(&cfg);
     nadir_rw_master_default_cfg(NULL);
-    CHECK_EQ_INT(nadir_rw_master_init(NULL, &cfg, 1, master_tx, &bus, 0), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_rw_master_init(&m, &cfg, 1, NULL, &bus, 0), NADIR_EINVAL);
-    CHECK_EQ_INT(nadir_rw_master_init(&m, &cfg, 0, master_tx, &bus, 0), NADIR_ELIMIT);
+    CHECK_EQ_INT(nadir_rw_master_init(NULL, &cfg, 1, master_tx, &bus, 0), -EINVAL);
+    CHECK_EQ_INT(nadir_rw_master_init(&m, &cfg, 1, NULL, &bus, 0), -EINVAL);
+    CHECK_EQ_INT(nadir_rw_master_init(&m, &cfg, 0, master_tx, &bus, 0), -E2BIG);
     CHECK_EQ_INT(nadir_rw_master_init(&m, &cfg, NADIR_MAX_WHEELS + 1, master_tx, &bus, 0),
-                 NADIR_ELIMIT);
+                 -E2BIG);
 #define BADCFG(field, value) do { bad = cfg; bad.field = value; \
         CHECK_EQ_INT(nadir_rw_master_init(&m, &bad, 1, master_tx, &bus, 0), \
-                     NADIR_EINVAL); } while (0)
+                     -EINVAL); } while (0)
     BADCFG(status_period_ns, 0);
     BADCFG(heartbeat_period_ns, 0);
     BADCFG(silent_periods, 0);
@@ -649,7 +649,7 @@ static void test_errors(void)
     BADCFG(max_speed_rad_s, HUGE_VAL);
 #undef BADCFG
     CHECK_EQ_INT(nadir_rw_master_init(&m, &cfg, NADIR_MAX_WHEELS, master_tx, &bus, 0),
-                 NADIR_OK);
+                 0);
     /* command */
     c = cmd_all(2, NADIR_WHEEL_MODE_SPEED, 1.0, 1, 0.5);
     CHECK_EQ_INT(nadir_rw_master_command(NULL, &c, 0), -EINVAL);
@@ -741,7 +741,7 @@ static int pm_txf(void *ctx, const nadir_can_frame_t *f)
 static void feed(const nadir_rwbus_msg_t *msg, uint64_t t)
 {
     nadir_can_frame_t f;
-    CHECK_EQ_INT(nadir_rwbus_encode(msg, &f), NADIR_OK);
+    CHECK_EQ_INT(nadir_rwbus_encode(msg, &f), 0);
     nadir_rw_master_rx(&pm, &f, t);
 }
 
@@ -775,7 +775,7 @@ static void feed_hk(uint8_t node, double temp, double volt, uint64_t t)
 static void pm_setup(const nadir_rw_master_cfg_t *cfg, double speed0, uint64_t t)
 {
     pm_tx = pm_resets = 0;
-    CHECK_EQ_INT(nadir_rw_master_init(&pm, cfg, 2, pm_txf, NULL, t), NADIR_OK);
+    CHECK_EQ_INT(nadir_rw_master_init(&pm, cfg, 2, pm_txf, NULL, t), 0);
     feed_hb(1, NADIR_RWBUS_HB_OP, t);
     feed_status(1, speed0, 0.0, 0, NADIR_RWBUS_MODE_IDLE, t);
     CHECK_EQ_INT(pm.w[0].c.implausible, 0);
@@ -1077,7 +1077,7 @@ static void test_plausible_mode_echo(void)
     /* an adopted wheel: its echo and mode are the origin; the next echo it
      * gives must be of something sent */
     pm_tx = 0;
-    CHECK_EQ_INT(nadir_rw_master_init(&pm, &cfg, 2, pm_txf, NULL, t), NADIR_OK);
+    CHECK_EQ_INT(nadir_rw_master_init(&pm, &cfg, 2, pm_txf, NULL, t), 0);
     feed_hb(1, NADIR_RWBUS_HB_OP, t);
     CHECK_EQ_INT(status_refused(50.0, 0.1, 77, NADIR_RWBUS_MODE_SPEED, t, &bits), 0);
     CHECK_EQ_INT(status_refused(50.0, 0.1, 77, NADIR_RWBUS_MODE_SPEED, t + 10 * MS, &bits), 0);
@@ -1107,7 +1107,7 @@ static void test_foreign_master(void)
         case 0:
             m.kind = NADIR_RWBUS_CMD; m.node = 1; m.u.cmd.mode = NADIR_RWBUS_MODE_BRAKE;
             m.u.cmd.seq = (uint8_t)j; m.u.cmd.setpoint = 0.0; m.u.cmd.timeout_s = 1.0;
-            CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), NADIR_OK);
+            CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), 0);
             break;
         case 1:
             memset(&f, 0, sizeof f); f.id = 0x201; f.dlc = (uint8_t)(j % 8u); /* malformed */
@@ -1115,7 +1115,7 @@ static void test_foreign_master(void)
         case 2:
             m.kind = NADIR_RWBUS_NMT; m.node = 0; m.u.nmt.cs = NADIR_RWBUS_NMT_STOP;
             m.u.nmt.target = 2;
-            CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), NADIR_OK);
+            CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), 0);
             break;
         case 3:
             memset(&f, 0, sizeof f); f.id = 0x000; f.dlc = 8; f.data[0] = 0xFF; /* malformed */
@@ -1123,7 +1123,7 @@ static void test_foreign_master(void)
         case 4:
             m.kind = NADIR_RWBUS_SYNC; m.node = 0; m.u.sync.has_counter = (uint8_t)(j & 1u);
             m.u.sync.counter = 5;
-            CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), NADIR_OK);
+            CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), 0);
             break;
         default:
             memset(&f, 0, sizeof f); f.id = 0x209; f.dlc = 8; /* a node we lack */
@@ -1172,7 +1172,7 @@ static void test_recovery(void)
     /* a lie with wheel 2's id: 0 V */
     m.kind = NADIR_RWBUS_HK; m.node = 2; m.u.hk.temp_C = 20.0; m.u.hk.bus_V = 0.0;
     m.u.hk.torque_N_m = 0.0; m.u.hk.tx_errors = m.u.hk.rx_errors = 0;
-    CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), NADIR_OK);
+    CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), 0);
     r0 = bus.nmt_sent[NADIR_RWBUS_NMT_RESET_COMM];
     push(&bus.to_master, &f);
     t = until_fault(1, NADIR_WHEEL_FAULT_IMPL_VOLTAGE | NADIR_WHEEL_FAULT_UNTRUSTED, 100);
@@ -1226,7 +1226,7 @@ static void test_recovery(void)
         sm.u.status.speed_rad_s = status_of(0).speed_rad_s + 40.0;
         sm.u.status.current_A = 0.0; sm.u.status.echo_seq = (uint8_t)c.seq;
         sm.u.status.mode = NADIR_RWBUS_MODE_SPEED; sm.u.status.faults = 0;
-        CHECK_EQ_INT(nadir_rwbus_encode(&sm, &f), NADIR_OK);
+        CHECK_EQ_INT(nadir_rwbus_encode(&sm, &f), 0);
         push(&bus.to_master, &f);
     }
     run_ms(5);
@@ -1246,7 +1246,7 @@ static void test_recovery(void)
         if (k % 100u == 0) {
             m.kind = NADIR_RWBUS_HEARTBEAT; m.node = 3;
             m.u.hb.state = k == 0 ? NADIR_RWBUS_HB_BOOTUP : NADIR_RWBUS_HB_OP;
-            CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), NADIR_OK);
+            CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), 0);
             push(&bus.to_master, &f);
         }
         step_ms();
@@ -1277,7 +1277,7 @@ static void test_sheet_errors(void)
     memset(&m, 0x5A, sizeof m);
     before = m;
 #define SHEETBAD(stmt) do { bad = cfg; stmt; \
-        if (nadir_rw_master_init(&m, &bad, NADIR_MAX_WHEELS, master_tx, &bus, 0) != NADIR_EINVAL || \
+        if (nadir_rw_master_init(&m, &bad, NADIR_MAX_WHEELS, master_tx, &bus, 0) != -EINVAL || \
             memcmp(&m, &before, sizeof m) != 0) wrong++; else refused++; } while (0)
     for (k = 0; k < sizeof junk / sizeof junk[0]; k++) {
         unsigned w = k % NADIR_MAX_WHEELS;
@@ -1309,7 +1309,7 @@ static void test_sheet_errors(void)
     /* a sheet beyond the configured wheels is not looked at */
     bad = cfg;
     bad.sheet[2].inertia_kg_m2 = 0.0 * HUGE_VAL;
-    CHECK_EQ_INT(nadir_rw_master_init(&m, &bad, 2, master_tx, &bus, 0), NADIR_OK);
+    CHECK_EQ_INT(nadir_rw_master_init(&m, &bad, 2, master_tx, &bus, 0), 0);
 }
 
 /* the emulated wheel's physics alone */
@@ -1334,7 +1334,7 @@ static void test_wheel_model(void)
     /* below Coulomb friction the rotor stays at rest */
     m.kind = NADIR_RWBUS_CMD; m.node = 1; m.u.cmd.mode = NADIR_RWBUS_MODE_TORQUE;
     m.u.cmd.seq = 1; m.u.cmd.setpoint = 0.9e-4; m.u.cmd.timeout_s = 60.0;
-    CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), NADIR_OK);
+    CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), 0);
     rw_node_rx(&n, &f, t);
     for (k = 0; k < 1000; k++) {
         t += MS;
@@ -1344,7 +1344,7 @@ static void test_wheel_model(void)
     CHECK_NEAR(n.omega_rad_s, 0.0, 0.0);
     /* current loop: first order, 63 % after one time constant */
     m.u.cmd.setpoint = 4e-3;
-    CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), NADIR_OK);
+    CHECK_EQ_INT(nadir_rwbus_encode(&m, &f), 0);
     rw_node_rx(&n, &f, t);
     {
         double i0 = n.current_A;

@@ -26,7 +26,7 @@ if command -v arm-none-eabi-gcc >/dev/null 2>&1; then
     ok=1
     for f in rwbus/rwbus can/rw_master; do
         arm-none-eabi-gcc $W -Os -mcpu=cortex-m4 -mthumb -mfloat-abi=hard \
-            -mfpu=fpv4-sp-d16 -Iinclude -Isrc/wheel -Isrc/rwbus -Isrc/can -c "src/$f.c" \
+            -mfpu=fpv4-sp-d16 -Iinclude -Isrc/adapter -Isrc/wheel -Isrc/rwbus -Isrc/can -c "src/$f.c" \
             -o "$tmp/${f#*/}.arm.o" >"$tmp/cc.log" 2>&1 || { ok=0; cat "$tmp/cc.log"; }
     done
     if [ $ok -eq 1 ]; then

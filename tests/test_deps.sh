@@ -1,6 +1,7 @@
 #!/bin/sh
 # test_deps.sh BUILD - the layers point one way (tools/check-deps.py):
-# core <- {scenario, wheel, rwbus, clock} <- {cli, can, lcm} <- fsw <- sim.
+# core <- adapter <- {scenario, wheel, rwbus, clock} <- {cli, can, lcm} <- fsw
+# <- sim.
 #  - The tree as it is: no include and no archive of BUILD goes the wrong
 #    way; the graph found is printed.
 #  - The check is shown to catch each kind of violation: in a copy of the
@@ -58,6 +59,7 @@ plant src/wheel/wheel_if.h '#include "can_wheels.h"'     'wheel may not use can'
 plant src/rwbus/rwbus.h    '#include "rw_master.h"'      'rwbus may not use can'
 plant src/rwbus/rwbus_link.h '#include "wheel_if.h"'     'rwbus may not use wheel'
 plant src/clock/host_clock.c '#include "nadir/status.h"' 'clock may not use core'
+plant src/adapter/adapter_errno.h '#include "scenario.h"' 'adapter may not use scenario'
 plant src/core/prop.c      '#include "scenario.h"'       'core may not use scenario'
 plant include/nadir/prop.h '#include "wheel_if.h"'       'core may not use wheel'
 plant examples/propagate.c '#include "scenario.h"'       'examples may not use scenario'

@@ -2,6 +2,7 @@
 """check-deps.py [--root DIR] [--build DIR] - the layers of nadir point one way.
 
     core (include/nadir, src/core)
+      <- adapter (the adapters' error convention, header only)
       <- {scenario, wheel, rwbus, clock}
       <- {cli, can, lcm}
       <- fsw
@@ -32,14 +33,15 @@ import sys
 # module -> (directories, modules it may use directly)
 MODULES = {
     'core':      (['include/nadir', 'src/core'], []),
-    'scenario':  (['src/scenario'], ['core']),
-    'wheel':     (['src/wheel'], ['core']),
-    'rwbus':     (['src/rwbus'], ['core']),
+    'adapter':   (['src/adapter'], ['core']),
+    'scenario':  (['src/scenario'], ['core', 'adapter']),
+    'wheel':     (['src/wheel'], ['core', 'adapter']),
+    'rwbus':     (['src/rwbus'], ['core', 'adapter']),
     'clock':     (['src/clock'], []),
     'lcmtypes':  ([], []),  # generated from lcmtypes/*.lcm (mk/lcm.mk)
     'cli':       (['src/cli'], ['core', 'scenario']),
     'can':       (['src/can'], ['core', 'wheel', 'rwbus']),
-    'lcm':       (['src/lcm'], ['core', 'wheel', 'lcmtypes']),
+    'lcm':       (['src/lcm'], ['core', 'adapter', 'wheel', 'lcmtypes']),
     'fsw':       (['src/fsw'], ['core', 'scenario', 'wheel', 'rwbus', 'clock',
                                 'can', 'lcm', 'lcmtypes']),
     'sim':       (['sim/ctrl', 'sim/run', 'sim/rw_emu'],
@@ -47,7 +49,7 @@ MODULES = {
                    'lcm', 'lcmtypes', 'fsw']),
     'examples':  (['examples'], ['core']),
 }
-ORDER = ['core', 'scenario', 'wheel', 'rwbus', 'clock', 'lcmtypes', 'cli',
+ORDER = ['core', 'adapter', 'scenario', 'wheel', 'rwbus', 'clock', 'lcmtypes', 'cli',
          'can', 'lcm', 'fsw', 'sim', 'examples']
 CORE_PRIVATE = 'src/core'
 LCMTYPE_RE = re.compile(r'^nadir_[a-z0-9_]+_t\.h$')

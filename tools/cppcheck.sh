@@ -25,7 +25,7 @@ for d in "$@"; do
     "$CPPCHECK" -q --std=c99 --enable=warning,style,performance,portability \
         --suppress=variableScope --inline-suppr --error-exitcode=1 \
         --cppcheck-build-dir="$w/$n.build" \
-        -Iinclude -I"$d" -Isrc/scenario -Isrc/wheel -Isrc/rwbus -Isrc/clock -Isrc/cli \
+        -Iinclude -I"$d" -Isrc/adapter -Isrc/scenario -Isrc/wheel -Isrc/rwbus -Isrc/clock -Isrc/cli \
         -Isrc/can -Isrc/lcm -Isrc/fsw \
         -D__GNUC__ -D_POSIX_C_SOURCE=200809L \
         --template='{file}:{line}: {severity}: {id}: {message}' \

@@ -139,12 +139,12 @@ static void nmt(rw_node_t *n, uint8_t cs, uint64_t now)
 void rw_node_rx(rw_node_t *n, const nadir_can_frame_t *f, uint64_t now_ns)
 {
     nadir_rwbus_msg_t m;
-    nadir_status_t st;
+    int st;
     if (n == NULL || f == NULL) {
         return;
     }
     st = nadir_rwbus_decode(f, &m, NULL, NULL);
-    if (st != NADIR_OK) {
+    if (st != 0) {
         /* a malformed frame on our command id: reject and report */
         if (f->flags == 0 && f->id == NADIR_RWBUS_FC_CMD + n->id &&
             n->nmt == NADIR_RWBUS_HB_OP) {
@@ -285,7 +285,7 @@ static void send(rw_node_t *n, const nadir_rwbus_msg_t *m, nadir_can_tx_fn tx,
                  void *ctx)
 {
     nadir_can_frame_t f;
-    if (nadir_rwbus_encode(m, &f) != NADIR_OK) {
+    if (nadir_rwbus_encode(m, &f) != 0) {
         n->tx_errors++;
         return;
     }
@@ -313,7 +313,7 @@ static void send_status(rw_node_t *n, nadir_can_tx_fn tx, void *ctx)
     nadir_can_frame_t f;
     status_msg(n, &m);
     if ((n->inj & RW_INJ_CORRUPT) && (n->corrupt_n++ & 1u) &&
-        nadir_rwbus_encode(&m, &f) == NADIR_OK) {
+        nadir_rwbus_encode(&m, &f) == 0) {
         /* four kinds of defect in turn: DLC, mode, reserved bits, range */
         switch ((n->corrupt_n / 2u) % 4u) {
         case 0: f.dlc = 7; break;

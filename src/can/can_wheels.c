@@ -41,7 +41,6 @@ int nadir_can_wheels_open_cfg(nadir_can_wheels_t *w, const char *ifname,
                               size_t n, const nadir_rw_master_cfg_t *cfg,
                               nadir_wheel_if_t *out)
 {
-    nadir_status_t st;
     int rc;
     if (w == NULL || ifname == NULL || out == NULL) {
         return -EINVAL;
@@ -50,9 +49,9 @@ int nadir_can_wheels_open_cfg(nadir_can_wheels_t *w, const char *ifname,
         return -ERANGE;
     }
     w->sock.fd = -1;
-    st = nadir_rw_master_init(&w->m, cfg, n, tx, &w->sock, 0);
-    if (st != NADIR_OK) {
-        return -EINVAL;
+    rc = nadir_rw_master_init(&w->m, cfg, n, tx, &w->sock, 0);
+    if (rc != 0) {
+        return rc;
     }
     rc = nadir_can_sock_open(&w->sock, ifname, RX_FILTERS,
                              sizeof RX_FILTERS / sizeof RX_FILTERS[0], 1);

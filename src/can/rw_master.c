@@ -187,7 +187,7 @@ static int send(nadir_rw_master_t *m, const nadir_rwbus_msg_t *msg,
 {
     nadir_can_frame_t f;
     int rc;
-    if (nadir_rwbus_encode(msg, &f) != NADIR_OK) {
+    if (nadir_rwbus_encode(msg, &f) != 0) {
         return -EINVAL; /* cannot happen for validated input */
     }
     rc = m->tx(m->tx_ctx, &f);
@@ -213,16 +213,16 @@ static int send_nmt(nadir_rw_master_t *m, unsigned node, unsigned cs,
     return send(m, &msg, now);
 }
 
-nadir_status_t nadir_rw_master_init(nadir_rw_master_t *m,
-                                    const nadir_rw_master_cfg_t *cfg,
-                                    size_t n, nadir_can_tx_fn tx,
-                                    void *tx_ctx, uint64_t now_ns)
+int nadir_rw_master_init(nadir_rw_master_t *m,
+                         const nadir_rw_master_cfg_t *cfg,
+                         size_t n, nadir_can_tx_fn tx,
+                         void *tx_ctx, uint64_t now_ns)
 {
     nadir_rw_master_cfg_t c;
     size_t i;
     unsigned b;
     if (m == NULL || tx == NULL) {
-        return NADIR_EINVAL;
+        return -EINVAL;
     }
     if (cfg == NULL) {
         nadir_rw_master_default_cfg(&c);
@@ -240,10 +240,10 @@ nadir_status_t nadir_rw_master_init(nadir_rw_master_t *m,
         c.jitter_ns > 1000000000ULL ||
         c.recover_statuses == 0 || c.recover_statuses > 1000u ||
         c.recover_heartbeats == 0 || c.recover_heartbeats > 1000u) {
-        return NADIR_EINVAL;
+        return -EINVAL;
     }
     if (n == 0 || n > NADIR_MAX_WHEELS) {
-        return NADIR_ELIMIT;
+        return -E2BIG;
     }
     for (i = 0; i < n; i++) {
         const nadir_rw_sheet_t *h = &c.sheet[i];
@@ -256,7 +256,7 @@ nadir_status_t nadir_rw_master_init(nadir_rw_master_t *m,
               h->max_bus_V <= 1e4) ||
             !(h->min_temp_C >= -273.15 && h->max_temp_C > h->min_temp_C &&
               h->max_temp_C <= 1e4)) {
-            return NADIR_EINVAL;
+            return -EINVAL;
         }
     }
     m->cfg = c;
@@ -325,7 +325,7 @@ nadir_status_t nadir_rw_master_init(nadir_rw_master_t *m,
         w->silent = 0;
         w->nmt_pending = 0;
     }
-    return NADIR_OK;
+    return 0;
 }
 
 uint32_t nadir_rw_master_map_wheel_faults(uint8_t wf)
@@ -677,7 +677,7 @@ void nadir_rw_master_rx(nadir_rw_master_t *m, const nadir_can_frame_t *f,
             observe(w, NADIR_WHEEL_FAULT_BUS, now_ns);
         }
     }
-    if (nadir_rwbus_decode(f, &msg, NULL, &m->stats) != NADIR_OK) {
+    if (nadir_rwbus_decode(f, &msg, NULL, &m->stats) != 0) {
         if (k >= 0) {
             m->w[k].c.bad_frames++;
             observe(&m->w[k], NADIR_WHEEL_FAULT_BAD_FRAMES, now_ns);
@@ -807,7 +807,7 @@ int nadir_rw_master_command(nadir_rw_master_t *m, const nadir_wheel_cmd_t *cmd,
         msg[i].u.cmd.setpoint = (mode == NADIR_WHEEL_MODE_SPEED ||
                                  mode == NADIR_WHEEL_MODE_TORQUE) ? sp : 0.0;
         msg[i].u.cmd.timeout_s = cmd->timeout_s;
-        if (nadir_rwbus_encode(&msg[i], &f) != NADIR_OK) {
+        if (nadir_rwbus_encode(&msg[i], &f) != 0) {
             return -ERANGE;
         }
     }

@@ -9,7 +9,8 @@
  * out through one function the caller supplies.  No allocation, no I/O of
  * its own, no globals; every loop is bounded by NADIR_MAX_WHEELS,
  * NADIR_RW_EVENTS or a fault-bit count.  can_wheels.h joins it to
- * SocketCAN.
+ * SocketCAN.  Errors: every function that can fail returns 0 or a negative
+ * errno value (adapter_errno.h), the wheel interface's convention.
  *
  * Per wheel:  UNKNOWN --boot-up--> BOOT --(NMT start)--> PREOP/OP
  *             heartbeat 0x7F -> PREOP (start re-sent every heartbeat
@@ -251,21 +252,21 @@ void nadir_rw_master_default_cfg(nadir_rw_master_cfg_t *cfg);
  *          tx      frame sender, tx_ctx its first argument
  *          now_ns  monotonic time
  * Returned: m (every field set)
- * Returns: NADIR_OK; NADIR_EINVAL (NULL m or tx, zero periods or silent
+ * Returns: 0; -EINVAL (NULL m or tx, zero periods or silent
  *          periods, non-finite or non-positive temperature limit, negative
  *          speed limit, a sheet of wheels 1..n with a non-finite value, a
  *          non-positive speed, torque, inertia or current, an empty voltage
  *          or temperature range, negative or non-finite margins, an
  *          accel_margin below 1, a jitter above 1 s, recover_statuses or
- *          recover_heartbeats 0 or above 1000); NADIR_ELIMIT (n = 0 or
+ *          recover_heartbeats 0 or above 1000); -E2BIG (n = 0 or
  *          n > NADIR_MAX_WHEELS).  m is unchanged on any refusal.
  * Notes:   Sends nothing: wheels already operational are adopted from their
  *          heartbeat; wheels that boot later announce themselves.
  */
-nadir_status_t nadir_rw_master_init(nadir_rw_master_t *m,
-                                    const nadir_rw_master_cfg_t *cfg,
-                                    size_t n, nadir_can_tx_fn tx,
-                                    void *tx_ctx, uint64_t now_ns);
+int nadir_rw_master_init(nadir_rw_master_t *m,
+                         const nadir_rw_master_cfg_t *cfg,
+                         size_t n, nadir_can_tx_fn tx,
+                         void *tx_ctx, uint64_t now_ns);
 
 /**
  * Process one received frame (any frame: unknown and malformed ones are

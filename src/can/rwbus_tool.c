@@ -36,7 +36,7 @@ static int hexval(int c)
     if (c >= 'A' && c <= 'F') {
         return c - 'A' + 10;
     }
-    return -1;
+    return -1;    /* not a hexadecimal digit */
 }
 
 /* "(t) iface ID#DATA" -> frame; returns 0, or -1 if it is not a classic
@@ -48,7 +48,7 @@ static int parse_candump(const char *line, nadir_can_frame_t *f)
     size_t idlen;
     char *end;
     if (p == NULL) {
-        return -1;
+        return -EINVAL;
     }
     p++;
     while (*p == ' ') p++;
@@ -56,12 +56,12 @@ static int parse_candump(const char *line, nadir_can_frame_t *f)
     while (*p == ' ') p++;
     hash = strchr(p, '#');
     if (hash == NULL || hash[1] == '#') {
-        return -1;
+        return -EINVAL;
     }
     idlen = (size_t)(hash - p);
     id = strtoul(p, &end, 16);
     if (end != hash || idlen == 0) {
-        return -1;
+        return -EINVAL;
     }
     memset(f, 0, sizeof *f);
     if (idlen == 8) {
@@ -169,7 +169,7 @@ static int cmd_decode(int argc, char **argv)
             continue;
         }
         frames++;
-        if (nadir_rwbus_decode(&f, &m, &why, &st) == NADIR_OK) {
+        if (nadir_rwbus_decode(&f, &m, &why, &st) == 0) {
             ok++;
             print_msg(n, &m);
         } else {
@@ -307,7 +307,7 @@ static void sample_out(const nadir_rwbus_msg_t *m, unsigned *k)
 {
     nadir_can_frame_t f;
     unsigned i;
-    if (nadir_rwbus_encode(m, &f) != NADIR_OK) {
+    if (nadir_rwbus_encode(m, &f) != 0) {
         fprintf(stderr, "nadir-rwbus sample: cannot encode a %s\n",
                 nadir_rwbus_kind_str(m->kind));
         return;
@@ -490,7 +490,7 @@ static int parse_list(const char *s, double v[], size_t n)
     while (i < n && *s != '\0') {
         v[i++] = strtod(s, &end);
         if (end == s) {
-            return -1;
+            return -EINVAL;
         }
         s = *end == ',' ? end + 1 : end;
     }

@@ -10,6 +10,8 @@
  */
 #include "rwbus.h"
 
+#include "adapter_errno.h"
+
 #include <math.h>
 
 /* counts per physical unit (the inverse of the LSBs in rwbus.h) */
@@ -62,17 +64,17 @@ static void put_s(uint8_t *p, unsigned nbytes, int32_t v)
 /* ---- scaling ----------------------------------------------------------- */
 
 /* x (physical) -> counts rounded half away from zero, within [lo, hi]. */
-static nadir_status_t to_counts(double x, double per, long lo, long hi,
+static int to_counts(double x, double per, long lo, long hi,
                                 int32_t *out)
 {
     double r, frac;
     long t;
     if (!isfinite(x)) {
-        return NADIR_EINVAL;
+        return -EINVAL;
     }
     r = x * per;
     if (r > (double)hi + 1.0 || r < (double)lo - 1.0) {
-        return NADIR_ERANGE; /* also keeps the cast below defined */
+        return -ERANGE; /* also keeps the cast below defined */
     }
     t = (long)r;              /* toward zero; |r| < 2^31 so r - t is exact */
     frac = r - (double)t;
@@ -82,10 +84,10 @@ static nadir_status_t to_counts(double x, double per, long lo, long hi,
         t--;
     }
     if (t < lo || t > hi) {
-        return NADIR_ERANGE;
+        return -ERANGE;
     }
     *out = (int32_t)t;
-    return NADIR_OK;
+    return 0;
 }
 
 static int in_range(long raw, long lo, long hi)
@@ -102,7 +104,7 @@ static void count_accept(nadir_rwbus_stats_t *s, nadir_rwbus_kind_t k)
     }
 }
 
-static nadir_status_t reject(nadir_rwbus_reject_t r,
+static int reject(nadir_rwbus_reject_t r,
                              nadir_rwbus_reject_t *why,
                              nadir_rwbus_stats_t *s)
 {
@@ -112,7 +114,7 @@ static nadir_status_t reject(nadir_rwbus_reject_t r,
     if (s != NULL && s->rejected[r] != UINT32_MAX) {
         s->rejected[r]++;
     }
-    return r == NADIR_RWBUS_REJ_RANGE ? NADIR_ERANGE : NADIR_EINVAL;
+    return r == NADIR_RWBUS_REJ_RANGE ? -ERANGE : -EINVAL;
 }
 
 static int valid_mode(unsigned mode)
@@ -140,7 +142,7 @@ static int valid_node(unsigned node)
 
 /* ---- decode ------------------------------------------------------------ */
 
-static nadir_status_t dec_status(const uint8_t *d, nadir_rwbus_msg_t *m,
+static int dec_status(const uint8_t *d, nadir_rwbus_msg_t *m,
                                  nadir_rwbus_reject_t *why,
                                  nadir_rwbus_stats_t *s)
 {
@@ -159,10 +161,10 @@ static nadir_status_t dec_status(const uint8_t *d, nadir_rwbus_msg_t *m,
     m->u.status.echo_seq = d[5];
     m->u.status.mode = (uint8_t)(d[6] & 0x0Fu);
     m->u.status.faults = d[7];
-    return NADIR_OK;
+    return 0;
 }
 
-static nadir_status_t dec_cmd(const uint8_t *d, nadir_rwbus_msg_t *m,
+static int dec_cmd(const uint8_t *d, nadir_rwbus_msg_t *m,
                               nadir_rwbus_reject_t *why,
                               nadir_rwbus_stats_t *s)
 {
@@ -195,10 +197,10 @@ static nadir_status_t dec_cmd(const uint8_t *d, nadir_rwbus_msg_t *m,
     m->u.cmd.seq = d[1];
     m->u.cmd.setpoint = value;
     m->u.cmd.timeout_s = (double)to / TIMEOUT_PER;
-    return NADIR_OK;
+    return 0;
 }
 
-static nadir_status_t dec_hk(const uint8_t *d, nadir_rwbus_msg_t *m,
+static int dec_hk(const uint8_t *d, nadir_rwbus_msg_t *m,
                              nadir_rwbus_reject_t *why,
                              nadir_rwbus_stats_t *s)
 {
@@ -216,7 +218,7 @@ static nadir_status_t dec_hk(const uint8_t *d, nadir_rwbus_msg_t *m,
     m->u.hk.torque_N_m = (double)torque / TORQUE_HK_PER;
     m->u.hk.tx_errors = d[6];
     m->u.hk.rx_errors = d[7];
-    return NADIR_OK;
+    return 0;
 }
 
 /* expected DLC of each node message kind; 0xFF: not a node message */
@@ -235,17 +237,17 @@ static uint8_t node_dlc(nadir_rwbus_kind_t k)
     }
 }
 
-nadir_status_t nadir_rwbus_decode(const nadir_can_frame_t *f,
-                                  nadir_rwbus_msg_t *m,
-                                  nadir_rwbus_reject_t *why,
-                                  nadir_rwbus_stats_t *stats)
+int nadir_rwbus_decode(const nadir_can_frame_t *f,
+                       nadir_rwbus_msg_t *m,
+                       nadir_rwbus_reject_t *why,
+                       nadir_rwbus_stats_t *stats)
 {
     nadir_rwbus_msg_t out;
-    nadir_status_t st = NADIR_OK;
+    int st = 0;
     uint32_t fc, node;
     const uint8_t *d;
     if (f == NULL || m == NULL) {
-        return NADIR_EINVAL;
+        return -EINVAL;
     }
     if (f->flags != 0 || f->dlc > 8u || f->id > 0x7FFu) {
         return reject(NADIR_RWBUS_REJ_FORMAT, why, stats);
@@ -316,51 +318,51 @@ nadir_status_t nadir_rwbus_decode(const nadir_can_frame_t *f,
             out.u.hb.state = d[0];
             break;
         }
-        if (st != NADIR_OK) {
+        if (st != 0) {
             return st; /* already counted */
         }
     }
     count_accept(stats, out.kind);
     *m = out;
-    return NADIR_OK;
+    return 0;
 }
 
 /* ---- encode ------------------------------------------------------------ */
 
-static nadir_status_t enc_status(const nadir_rwbus_status_t *s, uint8_t *d)
+static int enc_status(const nadir_rwbus_status_t *s, uint8_t *d)
 {
     int32_t speed, cur;
-    nadir_status_t st = to_counts(s->speed_rad_s, SPEED_PER,
+    int st = to_counts(s->speed_rad_s, SPEED_PER,
                                   -NADIR_RWBUS_SPEED_MAX_RAW,
                                   NADIR_RWBUS_SPEED_MAX_RAW, &speed);
-    if (st == NADIR_OK) {
+    if (st == 0) {
         st = to_counts(s->current_A, CURRENT_PER, -NADIR_RWBUS_CURRENT_MAX_RAW,
                        NADIR_RWBUS_CURRENT_MAX_RAW, &cur);
     }
-    if (st != NADIR_OK) {
+    if (st != 0) {
         return st;
     }
     if (!valid_mode(s->mode)) {
-        return NADIR_ERANGE;
+        return -ERANGE;
     }
     put_s(d, 3, speed);
     put_s(d + 3, 2, cur);
     d[5] = s->echo_seq;
     d[6] = s->mode;
     d[7] = s->faults;
-    return NADIR_OK;
+    return 0;
 }
 
-static nadir_status_t enc_cmd(const nadir_rwbus_cmd_t *c, uint8_t *d)
+static int enc_cmd(const nadir_rwbus_cmd_t *c, uint8_t *d)
 {
     int32_t sp = 0, to;
-    nadir_status_t st;
+    int st;
     if (!isfinite(c->setpoint)) {
-        return NADIR_EINVAL;
+        return -EINVAL;
     }
     st = to_counts(c->timeout_s, TIMEOUT_PER, NADIR_RWBUS_TIMEOUT_MIN_RAW,
                    NADIR_RWBUS_TIMEOUT_MAX_RAW, &to);
-    if (st != NADIR_OK) {
+    if (st != 0) {
         return st;
     }
     if (c->mode == NADIR_RWBUS_MODE_SPEED) {
@@ -371,32 +373,32 @@ static nadir_status_t enc_cmd(const nadir_rwbus_cmd_t *c, uint8_t *d)
                        -NADIR_RWBUS_TORQUE_CMD_MAX_RAW,
                        NADIR_RWBUS_TORQUE_CMD_MAX_RAW, &sp);
     } else if (!valid_mode(c->mode) || c->setpoint != 0.0) {
-        st = NADIR_ERANGE;
+        st = -ERANGE;
     }
-    if (st != NADIR_OK) {
+    if (st != 0) {
         return st;
     }
     d[0] = c->mode;
     d[1] = c->seq;
     put_s(d + 2, 4, sp);
     put_u(d + 6, 2, (uint32_t)to);
-    return NADIR_OK;
+    return 0;
 }
 
-static nadir_status_t enc_hk(const nadir_rwbus_hk_t *h, uint8_t *d)
+static int enc_hk(const nadir_rwbus_hk_t *h, uint8_t *d)
 {
     int32_t temp, volt, torque;
-    nadir_status_t st = to_counts(h->temp_C, TEMP_PER, NADIR_RWBUS_TEMP_MIN_RAW,
+    int st = to_counts(h->temp_C, TEMP_PER, NADIR_RWBUS_TEMP_MIN_RAW,
                                   NADIR_RWBUS_TEMP_MAX_RAW, &temp);
-    if (st == NADIR_OK) {
+    if (st == 0) {
         st = to_counts(h->bus_V, VOLT_PER, 0, NADIR_RWBUS_VOLT_MAX_RAW, &volt);
     }
-    if (st == NADIR_OK) {
+    if (st == 0) {
         st = to_counts(h->torque_N_m, TORQUE_HK_PER,
                        -NADIR_RWBUS_TORQUE_HK_MAX_RAW,
                        NADIR_RWBUS_TORQUE_HK_MAX_RAW, &torque);
     }
-    if (st != NADIR_OK) {
+    if (st != 0) {
         return st;
     }
     put_s(d, 2, temp);
@@ -404,17 +406,17 @@ static nadir_status_t enc_hk(const nadir_rwbus_hk_t *h, uint8_t *d)
     put_s(d + 4, 2, torque);
     d[6] = h->tx_errors;
     d[7] = h->rx_errors;
-    return NADIR_OK;
+    return 0;
 }
 
-nadir_status_t nadir_rwbus_encode(const nadir_rwbus_msg_t *m,
-                                  nadir_can_frame_t *f)
+int nadir_rwbus_encode(const nadir_rwbus_msg_t *m,
+                       nadir_can_frame_t *f)
 {
     nadir_can_frame_t out;
-    nadir_status_t st = NADIR_OK;
+    int st = 0;
     unsigned i;
     if (m == NULL || f == NULL) {
-        return NADIR_EINVAL;
+        return -EINVAL;
     }
     for (i = 0; i < 8u; i++) {
         out.data[i] = 0;
@@ -423,7 +425,7 @@ nadir_status_t nadir_rwbus_encode(const nadir_rwbus_msg_t *m,
     switch (m->kind) {
     case NADIR_RWBUS_NMT:
         if (!valid_nmt(m->u.nmt.cs) || m->u.nmt.target > 127u) {
-            return NADIR_ERANGE;
+            return -ERANGE;
         }
         out.id = NADIR_RWBUS_ID_NMT;
         out.dlc = 2;
@@ -436,7 +438,7 @@ nadir_status_t nadir_rwbus_encode(const nadir_rwbus_msg_t *m,
         if (m->u.sync.has_counter) {
             if (m->u.sync.counter < 1u ||
                 m->u.sync.counter > NADIR_RWBUS_SYNC_COUNTER_MAX) {
-                return NADIR_ERANGE;
+                return -ERANGE;
             }
             out.data[0] = m->u.sync.counter;
         }
@@ -447,7 +449,7 @@ nadir_status_t nadir_rwbus_encode(const nadir_rwbus_msg_t *m,
     case NADIR_RWBUS_HK:
     case NADIR_RWBUS_HEARTBEAT:
         if (!valid_node(m->node)) {
-            return NADIR_EINVAL;
+            return -EINVAL;
         }
         out.dlc = node_dlc(m->kind);
         if (m->kind == NADIR_RWBUS_EMCY) {
@@ -466,20 +468,20 @@ nadir_status_t nadir_rwbus_encode(const nadir_rwbus_msg_t *m,
             st = enc_hk(&m->u.hk, out.data);
         } else {
             if (!valid_hb(m->u.hb.state)) {
-                return NADIR_ERANGE;
+                return -ERANGE;
             }
             out.id = NADIR_RWBUS_FC_HEARTBEAT + m->node;
             out.data[0] = m->u.hb.state;
         }
         break;
     default:
-        return NADIR_EINVAL;
+        return -EINVAL;
     }
-    if (st != NADIR_OK) {
+    if (st != 0) {
         return st;
     }
     *f = out;
-    return NADIR_OK;
+    return 0;
 }
 
 uint32_t nadir_rwbus_frame_bits_max(uint8_t dlc)

@@ -12,7 +12,9 @@
  * tools.  A frame that does not match the protocol exactly (an unknown
  * identifier, a wrong DLC, an RTR/extended/error frame, a reserved bit set,
  * a field outside its range) is rejected with a reason, counted in a
- * caller-owned nadir_rwbus_stats_t, and never half-decoded.
+ * caller-owned nadir_rwbus_stats_t, and never half-decoded.  Errors: 0 or
+ * a negative errno value (-EINVAL, -ERANGE: adapter_errno.h); only the
+ * E* macros of <errno.h> are used, never errno.
  */
 #ifndef NADIR_RWBUS_RWBUS_H
 #define NADIR_RWBUS_RWBUS_H
@@ -21,7 +23,6 @@
 #include <stdint.h>
 
 #include "nadir/config.h"
-#include "nadir/status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -109,7 +110,7 @@ typedef struct {
 
 /* ---------------------------------------------------------------------------
  * Scales and ranges (docs/rwbus.md, "Frames").  A value outside its range is
- * rejected on encode (NADIR_ERANGE) and on decode (NADIR_ERANGE, counted).
+ * rejected on encode (-ERANGE) and on decode (-ERANGE, counted).
  * ------------------------------------------------------------------------- */
 #define NADIR_RWBUS_SPEED_LSB       1e-4    /**< rad/s per count (int24 / int32) */
 #define NADIR_RWBUS_SPEED_MAX_RAW   8000000L  /**< |speed| <= 800 rad/s */
@@ -238,11 +239,11 @@ typedef struct {
  *                  rejection)
  *           stats  counters (may be NULL): accepted[kind] or rejected[why]
  *                  is incremented (saturating)
- * Returns:  NADIR_OK;
- *           NADIR_EINVAL  f or m NULL (nothing counted), or the frame is
+ * Returns:  0;
+ *           -EINVAL  f or m NULL (nothing counted), or the frame is
  *                         not one of this bus (FORMAT, UNKNOWN_ID, NODE,
  *                         DLC, RESERVED);
- *           NADIR_ERANGE  a field outside its range (RANGE).
+ *           -ERANGE  a field outside its range (RANGE).
  * Notes:    Pure.  A status, command or housekeeping frame is accepted only
  *           with DLC 8, a heartbeat with DLC 1, an NMT with DLC 2, a SYNC
  *           with DLC 0 or 1 (counter 1..240), an EMCY with DLC 8 and bytes
@@ -250,10 +251,10 @@ typedef struct {
  * Reference: CiA 301 v4.2 §7.2 (NMT, SYNC, EMCY, heartbeat formats);
  *           docs/rwbus.md (PDO layouts).
  */
-nadir_status_t nadir_rwbus_decode(const nadir_can_frame_t *f,
-                                  nadir_rwbus_msg_t *m,
-                                  nadir_rwbus_reject_t *why,
-                                  nadir_rwbus_stats_t *stats);
+int nadir_rwbus_decode(const nadir_can_frame_t *f,
+                       nadir_rwbus_msg_t *m,
+                       nadir_rwbus_reject_t *why,
+                       nadir_rwbus_stats_t *stats);
 
 /**
  * Encode one message.
@@ -261,18 +262,18 @@ nadir_status_t nadir_rwbus_decode(const nadir_can_frame_t *f,
  * Given:    m  the message; physical values are rounded to the nearest
  *              count (ties away from zero)
  * Returned: f  the frame (written only on success; unused bytes 0)
- * Returns:  NADIR_OK;
- *           NADIR_EINVAL  NULL, unknown kind, node outside 1..MAX for a
+ * Returns:  0;
+ *           -EINVAL  NULL, unknown kind, node outside 1..MAX for a
  *                         node message, non-finite value;
- *           NADIR_ERANGE  a value that rounds outside its range, an unknown
+ *           -ERANGE  a value that rounds outside its range, an unknown
  *                         mode, NMT command or heartbeat state, a non-zero
  *                         setpoint in IDLE or BRAKE, a SYNC counter outside
  *                         1..240.
  * Notes:    Pure.  Every frame this returns decodes back to the same
  *           message (values as rounded).
  */
-nadir_status_t nadir_rwbus_encode(const nadir_rwbus_msg_t *m,
-                                  nadir_can_frame_t *f);
+int nadir_rwbus_encode(const nadir_rwbus_msg_t *m,
+                       nadir_can_frame_t *f);
 
 /**
  * Worst-case length on the wire of a classic base-format (11-bit) data

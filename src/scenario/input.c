@@ -23,7 +23,9 @@ int in_open(const char *path, char *why, size_t why_len)
 {
     int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
     if (fd < 0) {
-        snprintf(why, why_len, "cannot open '%s': %s", path, strerror(errno));
+        int e = errno;
+        snprintf(why, why_len, "cannot open '%s': %s", path, strerror(e));
+        return -e;
     }
     return fd;
 }
@@ -63,18 +65,19 @@ int in_init(in_t *r, int fd, FILE *fp, const in_limits_t *lim)
     r->eof = 0;
     r->why[0] = '\0';
     if (fd < 0) {
-        return (fp != NULL) ? 0 : -1;
+        return (fp != NULL) ? 0 : -EINVAL;
     }
     if (fstat(fd, &st) != 0) {
-        snprintf(r->why, sizeof r->why, "cannot examine the input: %s", strerror(errno));
-        return -1;
+        int e = errno;
+        snprintf(r->why, sizeof r->why, "cannot examine the input: %s", strerror(e));
+        return -e;
     }
     if (S_ISREG(st.st_mode)) {
         if (st.st_size < 0 || (unsigned long long)st.st_size > r->lim.max_bytes) {
             snprintf(r->why, sizeof r->why,
                      "%lld bytes, more than the limit of %llu bytes",
                      (long long)st.st_size, r->lim.max_bytes);
-            return -1;
+            return -E2BIG;
         }
         return 0;
     }
@@ -85,7 +88,7 @@ int in_init(in_t *r, int fd, FILE *fp, const in_limits_t *lim)
     }
     snprintf(r->why, sizeof r->why, "%s%s, not a regular file or a pipe", kind(st.st_mode),
              isatty(fd) ? " (a terminal)" : "");
-    return -1;
+    return -EINVAL;
 }
 
 static long elapsed_ms(const struct timespec *t0)
@@ -95,8 +98,8 @@ static long elapsed_ms(const struct timespec *t0)
     return (long)(t.tv_sec - t0->tv_sec) * 1000L + (long)(t.tv_nsec - t0->tv_nsec) / 1000000L;
 }
 
-/* Wait until fd has data or its writer is gone; 0 ready, -1 timeout or
- * error (reason set). */
+/* Wait until fd has data or its writer is gone; 0 ready, -ETIMEDOUT or
+ * -errno of poll (reason set). */
 static int wait_ready(in_t *r)
 {
     /* bound: each pass waits >= 1 ms of IN_TOTAL_MS, or is an EINTR */
@@ -108,7 +111,7 @@ static int wait_ready(in_t *r)
             snprintf(r->why, sizeof r->why,
                      "timeout: a pipe or fifo must deliver its input within %d s",
                      IN_TOTAL_MS / 1000);
-            return -1;
+            return -ETIMEDOUT;
         }
         if (wait > left) {
             wait = left;
@@ -124,19 +127,21 @@ static int wait_ready(in_t *r)
             continue;
         }
         if (n < 0) {
-            snprintf(r->why, sizeof r->why, "read error: %s", strerror(errno));
-            return -1;
+            int e = errno;
+            snprintf(r->why, sizeof r->why, "read error: %s", strerror(e));
+            return -e;
         }
         if (wait == IN_IDLE_MS) {
             snprintf(r->why, sizeof r->why,
                      "timeout: no data for %d s from a pipe or fifo (no writer?)",
                      IN_IDLE_MS / 1000);
-            return -1;
+            return -ETIMEDOUT;
         }
     }
 }
 
-/* Refill raw; 0 (eof set at the end), -1 error. */
+/* Refill raw; 0 (eof set at the end), or a negative errno value (reason
+ * set). */
 static int fill(in_t *r)
 {
     ssize_t n;
@@ -146,7 +151,7 @@ static int fill(in_t *r)
         if (k == 0) {
             if (ferror(r->fp)) {
                 snprintf(r->why, sizeof r->why, "read error");
-                return -1;
+                return -EIO;
             }
             r->eof = 1;
         }
@@ -154,8 +159,11 @@ static int fill(in_t *r)
     } else {
         /* bound: EINTR and EAGAIN repeat a wait that is bounded in time */
         for (;;) {
-            if (r->timed && wait_ready(r) != 0) {
-                return -1;
+            if (r->timed) {
+                int rc = wait_ready(r);
+                if (rc != 0) {
+                    return rc;
+                }
             }
             n = read(r->fd, r->raw, sizeof r->raw);
             if (n >= 0) {
@@ -164,8 +172,11 @@ static int fill(in_t *r)
             if (errno == EINTR || (r->timed && (errno == EAGAIN || errno == EWOULDBLOCK))) {
                 continue;
             }
-            snprintf(r->why, sizeof r->why, "read error: %s", strerror(errno));
-            return -1;
+            {
+                int e = errno;
+                snprintf(r->why, sizeof r->why, "read error: %s", strerror(e));
+                return -e;
+            }
         }
         if (n == 0) {
             r->eof = 1;
@@ -175,7 +186,7 @@ static int fill(in_t *r)
     r->nbytes += (unsigned long long)n;
     if (r->nbytes > r->lim.max_bytes) {
         snprintf(r->why, sizeof r->why, "more than the limit of %llu bytes", r->lim.max_bytes);
-        return -1;
+        return -E2BIG;
     }
     return 0;
 }
@@ -191,9 +202,10 @@ int in_line(in_t *r, size_t *len)
             if (r->eof) {
                 break;
             }
-            if (fill(r) != 0) {
+            int rc = fill(r);
+            if (rc != 0) {
                 r->err_line = 0;
-                return -1;
+                return rc;
             }
             continue;
         }
@@ -201,7 +213,7 @@ int in_line(in_t *r, size_t *len)
         if (!any && r->line >= r->lim.max_lines) {
             r->err_line = r->line + 1;
             snprintf(r->why, sizeof r->why, "more than %lu lines", r->lim.max_lines);
-            return -1;
+            return -E2BIG;
         }
         any = 1;
         if (ch == '\n') {
@@ -210,13 +222,13 @@ int in_line(in_t *r, size_t *len)
         if (ch == '\0') {
             r->err_line = r->line + 1;
             snprintf(r->why, sizeof r->why, "NUL byte (column %zu)", n + 1);
-            return -1;
+            return -EINVAL;
         }
         if (n >= r->lim.max_line) {
             r->err_line = r->line + 1;
             r->err_long = 1;
             snprintf(r->why, sizeof r->why, "line longer than %zu bytes", r->lim.max_line);
-            return -1;
+            return -E2BIG;
         }
         r->buf[n++] = ch;
     }

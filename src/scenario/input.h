@@ -48,7 +48,7 @@ typedef struct {
 /**
  * Open path for reading without blocking on a fifo that has no writer and
  * without taking a terminal as controlling one.  Returns the descriptor,
- * or -1 with the reason (strerror) in why.
+ * or the negative errno value of open(2) with the reason in why.
  */
 int in_open(const char *path, char *why, size_t why_len);
 
@@ -56,16 +56,19 @@ int in_open(const char *path, char *why, size_t why_len);
  * Start reading from fd (fp may be NULL), or from fp alone when fd < 0
  * (a memory stream).  The descriptor must be a regular file within
  * lim->max_bytes, or a pipe or fifo; a directory, a device, a terminal or
- * a socket is refused.  Returns 0, or -1 with the reason in r->why.
+ * a socket is refused.  Returns 0, or with the reason in r->why: -EINVAL
+ * (not a regular file or a pipe, or no input given), -E2BIG (a file above
+ * lim->max_bytes), the negative errno value of fstat(2).
  */
 int in_init(in_t *r, int fd, FILE *fp, const in_limits_t *lim);
 
 /**
  * The next line, without its '\n', NUL-terminated, in r->buf.  Returns 1
- * and its length through len, 0 at the end of the input, -1 on an error
- * (reason in r->why, its line in r->err_line, 0 if none applies): a NUL
- * byte, a line longer than lim.max_line, more than lim.max_lines lines or
- * lim.max_bytes bytes, a read error, or a timeout of a pipe or fifo.
+ * and its length through len, 0 at the end of the input, or a negative
+ * errno value (reason in r->why, its line in r->err_line, 0 if none
+ * applies): -EINVAL a NUL byte; -E2BIG a line longer than lim.max_line,
+ * more than lim.max_lines lines or lim.max_bytes bytes; -ETIMEDOUT a pipe
+ * or fifo too slow; -EIO or the errno of read(2) or poll(2).
  */
 int in_line(in_t *r, size_t *len);
 

@@ -20,6 +20,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "adapter_errno.h"
 #include "input.h"
 
 enum {
@@ -93,7 +94,7 @@ static int fail(const pctx_t *c, long line, int key, const char *fmt, ...)
     vfprintf(c->err, fmt, ap);
     va_end(ap);
     fputc('\n', c->err);
-    return -1;
+    return -EINVAL;
 }
 
 /* A key that was given (for "has no effect" and "needs" checks). */
@@ -119,7 +120,7 @@ int scn_numbers(const char *v, double *out, size_t nmin, size_t n,
         }
         if (k == n) {
             *why = "too many numbers";
-            return -1;
+            return -EINVAL;
         }
         cls = cli_number(p, &end, &x);
         if (cls != NUM_NOT_A_NUMBER && *end != '\0' && !isspace((unsigned char)*end)) {
@@ -127,14 +128,14 @@ int scn_numbers(const char *v, double *out, size_t nmin, size_t n,
         }
         if (cls != NUM_OK) {
             *why = cli_number_why(cls);
-            return -1;
+            return -EINVAL;
         }
         out[k++] = x;
         p = end;
     }
     if (k < nmin) {
         *why = (k == 0) ? "no value" : "too few numbers";
-        return -1;
+        return -EINVAL;
     }
     if (got != NULL) {
         *got = k;
@@ -156,7 +157,7 @@ static int positive(const pctx_t *c, long ln, int key, const char *v,
                     double *out)
 {
     if (vec(c, ln, key, v, out, 1) != 0) {
-        return -1;
+        return -EINVAL;
     }
     if (!(*out > 0.0)) {
         return fail(c, ln, key, "must be > 0");
@@ -168,7 +169,7 @@ static int nonneg(const pctx_t *c, long ln, int key, const char *v,
                   double *out)
 {
     if (vec(c, ln, key, v, out, 1) != 0) {
-        return -1;
+        return -EINVAL;
     }
     if (*out < 0.0) {
         return fail(c, ln, key, "must be >= 0");
@@ -181,7 +182,7 @@ static int within(const pctx_t *c, long ln, int key, const char *v,
                   double *out, double lim, const char *unit)
 {
     if (vec(c, ln, key, v, out, 1) != 0) {
-        return -1;
+        return -EINVAL;
     }
     if (fabs(*out) > lim) {
         return fail(c, ln, key, "must be in [-%g, %g]%s%s", lim, lim,
@@ -340,7 +341,7 @@ static int parse_line(pctx_t *c, scn_t *s, long ln, char *key, char *v,
     }
     if (k == K_COUNT) {
         fprintf(c->err, "%s:%ld: unknown key '%s'\n", c->name, ln, key);
-        return -1;
+        return -EINVAL;
     }
     if (k != K_WHEEL && k != K_SURFACE && c->line[k] != 0) {
         return fail(c, ln, k, "given twice (first on line %ld)", c->line[k]);
@@ -368,7 +369,7 @@ static int parse_line(pctx_t *c, scn_t *s, long ln, char *key, char *v,
     case K_INERTIA: {
         double i6[6];
         if (vec(c, ln, k, v, i6, 6) != 0) {
-            return -1;
+            return -EINVAL;
         }
         s->sc.inertia_kg_m2[0][0] = i6[0];
         s->sc.inertia_kg_m2[1][1] = i6[1];
@@ -380,7 +381,7 @@ static int parse_line(pctx_t *c, scn_t *s, long ln, char *key, char *v,
     }
     case K_Q:
         if (vec(c, ln, k, v, s->q_icrf_body, 4) != 0) {
-            return -1;
+            return -EINVAL;
         }
         if (fabs(nadir_quat_norm(s->q_icrf_body) - 1.0) > 1e-6) {
             return fail(c, ln, k, "norm %.17g is not 1 (to 1e-6)",
@@ -392,7 +393,7 @@ static int parse_line(pctx_t *c, scn_t *s, long ln, char *key, char *v,
     case K_TORQUES: {
         uint32_t m = 0;
         if (parse_torques(c, ln, v, &m) != 0) {
-            return -1;
+            return -EINVAL;
         }
         s->cfg.torques |= m;
         return 0;
@@ -438,7 +439,7 @@ static int parse_line(pctx_t *c, scn_t *s, long ln, char *key, char *v,
             return fail(c, ln, k, "too many surfaces (at most %d)", NADIR_MAX_SURFACES);
         }
         if (vec(c, ln, k, v, s10, 10) != 0) {
-            return -1;
+            return -EINVAL;
         }
         c->surface_line[s->sc.n_surfaces] = ln;
         f = &s->sc.surfaces[s->sc.n_surfaces++];
@@ -458,7 +459,7 @@ static int parse_line(pctx_t *c, scn_t *s, long ln, char *key, char *v,
     case K_SUN: {
         double n;
         if (vec(c, ln, k, v, s->env.sun_icrf, 3) != 0) {
-            return -1;
+            return -EINVAL;
         }
         n = nadir_vec3_norm(s->env.sun_icrf);
         if (!(n > 0.0)) {
@@ -471,7 +472,7 @@ static int parse_line(pctx_t *c, scn_t *s, long ln, char *key, char *v,
         return nonneg(c, ln, k, v, &s->env.solar_flux_W_m2);
     case K_SUN_FRACTION:
         if (vec(c, ln, k, v, &s->env.sun_fraction, 1) != 0) {
-            return -1;
+            return -EINVAL;
         }
         if (s->env.sun_fraction < 0.0 || s->env.sun_fraction > 1.0) {
             return fail(c, ln, k, "must be in [0, 1]");
@@ -503,7 +504,7 @@ static int parse_line(pctx_t *c, scn_t *s, long ln, char *key, char *v,
     case K_F107A: {
         double *f = (k == K_F107) ? &s->cfg.atmos.f107_sfu : &s->cfg.atmos.f107a_sfu;
         if (positive(c, ln, k, v, f) != 0) {
-            return -1;
+            return -EINVAL;
         }
         if (*f > NADIR_ATMOS_FLUX_MAX_SFU) {
             return fail(c, ln, k, "must be in (0, %g] sfu", NADIR_ATMOS_FLUX_MAX_SFU);
@@ -512,7 +513,7 @@ static int parse_line(pctx_t *c, scn_t *s, long ln, char *key, char *v,
     }
     case K_AP:
         if (nonneg(c, ln, k, v, &s->cfg.atmos.ap) != 0) {
-            return -1;
+            return -EINVAL;
         }
         if (s->cfg.atmos.ap > NADIR_ATMOS_AP_MAX) {
             return fail(c, ln, k, "must be in [0, %g]", NADIR_ATMOS_AP_MAX);
@@ -619,7 +620,7 @@ static int gfc_path(const pctx_t *c, char *out, size_t size)
     if (c->gfc_path[0] == '/' || slash == NULL || strcmp(c->name, "-") == 0) {
         n = snprintf(out, size, "%s", c->gfc_path);
     } else if ((size_t)(slash - c->name) >= size) {
-        return -1;     /* (and the int of %.*s below cannot overflow) */
+        return -ENAMETOOLONG;  /* (and the int of %.*s below cannot overflow) */
     } else {
         n = snprintf(out, size, "%.*s/%s", (int)(slash - c->name), c->name, c->gfc_path);
     }
@@ -742,7 +743,7 @@ static int check_gravity(const pctx_t *c, scn_t *s)
     if (g == NADIR_GRAVITY_FIELD) {
         if (given(c, K_GFILE)) {
             if (load_gfc(c, s) != 0) {
-                return -1;
+                return -EINVAL;
             }
         } else if (s->cfg.degree > s->cfg.field.degree) {
             return fail(c, c->line[K_GRAVITY], K_GRAVITY,
@@ -1036,7 +1037,7 @@ static int comps_in_range(const pctx_t *c, long ln, int key, const double *v, si
     size_t i;
     for (i = 0; i < n; i++) {
         if (in_range(c, ln, key, "", v[i], -lim, lim, unit) != 0) {
-            return -1;
+            return -EINVAL;
         }
     }
     return 0;
@@ -1065,7 +1066,7 @@ static int wheel_in_envelope(const pctx_t *c, const scn_t *s, size_t n)
                         NADIR_MAX_COULOMB_N_M, "N m") != 0
         || pos_in_range(c, ln, K_WHEEL, "viscous_N_m_s", w->viscous_N_m_s, 0.0,
                         NADIR_MAX_VISCOUS_N_M_S, "N m s") != 0) {
-        return -1;
+        return -EINVAL;
     }
     if (!(fabs(s->wheel_speed_rad_s[n]) <= w->max_speed_rad_s)) {
         return fail(c, ln, K_WHEEL, "speed_rad_s %g is outside [%g, %g] rad/s (the wheel's "
@@ -1081,7 +1082,7 @@ static int surface_in_envelope(const pctx_t *c, const scn_t *s, size_t n)
     long ln = c->surface_line[n];
     if (pos_in_range(c, ln, K_SURFACE, "area_m2", f->area_m2, 0.0, NADIR_MAX_AREA_M2, "m^2") != 0
         || pos_in_range(c, ln, K_SURFACE, "cd", f->cd, 0.0, NADIR_MAX_CD, "") != 0) {
-        return -1;
+        return -EINVAL;
     }
     return comps_in_range(c, ln, K_SURFACE, f->cp_body_m, 3, NADIR_MAX_ARM_M,
                           "m (centre of pressure)");
@@ -1106,7 +1107,7 @@ static int check_envelope(const pctx_t *c, const scn_t *s, const double *wheel_t
                     NADIR_MAX_RATE_RAD_S, "rad/s") != 0
         || in_range(c, c->line[K_MASS], K_MASS, "", s->sc.mass_kg, NADIR_MIN_MASS_KG,
                     NADIR_MAX_MASS_KG, "kg") != 0) {
-        return -1;
+        return -EINVAL;
     }
     for (i = 0; i < 9; i++) {
         double v = s->sc.inertia_kg_m2[i / 3][i % 3];
@@ -1115,17 +1116,17 @@ static int check_envelope(const pctx_t *c, const scn_t *s, const double *wheel_t
                        : in_range(c, c->line[K_INERTIA], K_INERTIA, "product", v,
                                   -NADIR_MAX_INERTIA_KG_M2, NADIR_MAX_INERTIA_KG_M2,
                                   "kg m^2")) {
-            return -1;
+            return -EINVAL;
         }
     }
     for (n = 0; n < s->sc.n_wheels; n++) {        /* bound: NADIR_MAX_WHEELS */
         if (wheel_in_envelope(c, s, n) != 0) {
-            return -1;
+            return -EINVAL;
         }
     }
     for (n = 0; n < s->sc.n_surfaces; n++) {      /* bound: NADIR_MAX_SURFACES */
         if (surface_in_envelope(c, s, n) != 0) {
-            return -1;
+            return -EINVAL;
         }
     }
     if ((s->have_wheel_torque
@@ -1144,7 +1145,7 @@ static int check_envelope(const pctx_t *c, const scn_t *s, const double *wheel_t
                     "m^2") != 0
         || in_range(c, c->line[K_CD], K_CD, "", s->cfg.cd, 0.0, NADIR_MAX_CD, "") != 0
         || in_range(c, c->line[K_CR], K_CR, "", s->cfg.cr, 0.0, NADIR_MAX_CR, "") != 0) {
-        return -1;
+        return -EINVAL;
     }
     return 0;
 }
@@ -1196,7 +1197,7 @@ static int finish(pctx_t *c, scn_t *s, const double *wheel_torque,
         }
     }
     if (check_envelope(c, s, wheel_torque, n_wheel_torque) != 0 || check_time(c, s) != 0) {
-        return -1;
+        return -EINVAL;
     }
     if (s->cfg.gravity == NADIR_GRAVITY_NONE && (s->cfg.torques & NADIR_TORQUE_GG) != 0) {
         return fail(c, c->line[K_TORQUES], K_TORQUES,
@@ -1205,7 +1206,7 @@ static int finish(pctx_t *c, scn_t *s, const double *wheel_torque,
     if (check_gravity(c, s) != 0 || check_forces(c, s) != 0 || check_env(c, s) != 0
         || check_span(c, s) != 0 || check_start(c, s) != 0
         || check_sc(c, s, wheel_torque, n_wheel_torque) != 0) {
-        return -1;
+        return -EINVAL;
     }
     return trial_step(c, s);
 }
@@ -1227,9 +1228,10 @@ int scn_env(const scn_t *s, const nadir_state_t *st, nadir_env_t *work,
         const nadir_pos_t *p = &st->pos[NADIR_FRAME_ICRF];
         int i;
         nadir_time_tt_jd(st->t, &j1, &j2);
-        if (nadir_earth_icrf_to_cirs(j1, j2, s->cfg.eop.dx_rad, s->cfg.eop.dy_rad, q)
-            != NADIR_OK) {
-            return -1;
+        nadir_status_t st_q = nadir_earth_icrf_to_cirs(j1, j2, s->cfg.eop.dx_rad,
+                                                       s->cfg.eop.dy_rad, q);
+        if (st_q != NADIR_OK) {
+            return nadir_adapter_errno(st_q);
         }
         for (i = 0; i < 3; i++) {
             w[i] = NADIR_EARTH_ERA_RATE_RAD_S * q[2][i];
@@ -1262,7 +1264,7 @@ int scn_parse(FILE *in, const char *name, scn_t *s, FILE *err)
         fprintf(err, "%s: out of memory\n", name);
         free(c);
         free(rd);
-        return -1;
+        return -EINVAL;
     }
     c->name = name;
     c->err = err;

@@ -2,7 +2,8 @@
  * scenario.h - the scenario file of `nadir propagate` (ground side: uses
  * stdio).  Format: lines `key = value`, `#` starts a comment, vectors are
  * space-separated numbers, SI units.  Every key, its unit, default and
- * range: docs/scenario.md.
+ * range: docs/scenario.md.  Errors: 0 or a negative errno value
+ * (adapter_errno.h).
  */
 #ifndef NADIR_SCENARIO_SCENARIO_H
 #define NADIR_SCENARIO_SCENARIO_H
@@ -44,8 +45,9 @@ typedef struct {
  * Parse between nmin and n numbers separated by white space from v
  * (strtod must consume each one whole; each finite and normal or zero, see
  * cli_number in input.h).  Returns 0 and the count through got (may be
- * NULL), or -1 with a static reason in *why ("not a finite number", "too
- * large for a double", "too small: ...", "not a number", "no value", ...).
+ * NULL), or -EINVAL with a static reason in *why ("not a finite number",
+ * "too large for a double", "too small: ...", "not a number", "no value",
+ * ...).
  */
 int scn_numbers(const char *v, double *out, size_t nmin, size_t n,
                 size_t *got, const char **why);
@@ -59,7 +61,9 @@ char *scn_trim(char *s);
  * pipe or a fifo, with the limits of input.h; a NUL byte, a line over
  * SCN_MAX_LINE bytes or more than SCN_MAX_LINES lines is an error).  On error writes one
  * message "NAME:LINE: key 'KEY': reason" (or "NAME: reason") to err and
- * returns -1; on success fills s and returns 0.  NAME is also where a
+ * returns -EINVAL (whatever the reason: a bad key or value, an input over
+ * its limits, a read error, a model that refuses it; the message says
+ * which); on success fills s and returns 0.  NAME is also where a
  * relative gravity_file is looked for (its directory; "-" means the
  * current directory).  The checks end with one trial step from the initial
  * state, so that a scenario that passes does not fail on its first step.
@@ -73,8 +77,9 @@ int scn_parse(FILE *in, const char *name, scn_t *s, FILE *err);
  * aerodynamic torque is on, the velocity relative to the atmosphere
  * co-rotating with the Earth about the CIP (IAU 2006/2000 precession-
  * nutation at the step's epoch, at the rate of the Earth rotation angle).
- * Returns 0, or -1 when the epoch is outside the Earth-orientation range
- * (1900-2100; scn_parse has checked the run against it).
+ * Returns 0, or the core's refusal through nadir_adapter_errno (-ERANGE
+ * when the epoch is outside the Earth-orientation range, 1900-2100;
+ * scn_parse has checked the run against it).
  */
 int scn_env(const scn_t *s, const nadir_state_t *st, nadir_env_t *work,
             const nadir_env_t **env);

@@ -36,7 +36,7 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
     uint64_t now = 1000000000ull;
     size_t off;
     nadir_rw_master_default_cfg(&cfg);
-    if (nadir_rw_master_init(&m, &cfg, N_WHEELS, tx_none, NULL, now) != NADIR_OK) {
+    if (nadir_rw_master_init(&m, &cfg, N_WHEELS, tx_none, NULL, now) != 0) {
         abort();
     }
     memset(&stats, 0, sizeof stats);
@@ -52,12 +52,12 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
         f.flags = r[5];
         memcpy(f.data, r + 6, 8);
         now += 1000000ull * ((uint64_t)r[14] | (uint64_t)r[15] << 8);
-        if (nadir_rwbus_decode(&f, &msg, &why, &stats) == NADIR_OK) {
+        if (nadir_rwbus_decode(&f, &msg, &why, &stats) == 0) {
             memset(&f2, 0, sizeof f2);
             memset(&f3, 0, sizeof f3);
-            if (nadir_rwbus_encode(&msg, &f2) != NADIR_OK
-                || nadir_rwbus_decode(&f2, &msg2, NULL, NULL) != NADIR_OK
-                || nadir_rwbus_encode(&msg2, &f3) != NADIR_OK
+            if (nadir_rwbus_encode(&msg, &f2) != 0
+                || nadir_rwbus_decode(&f2, &msg2, NULL, NULL) != 0
+                || nadir_rwbus_encode(&msg2, &f3) != 0
                 || f2.id != f3.id || f2.dlc != f3.dlc || f2.flags != f3.flags
                 || memcmp(f2.data, f3.data, sizeof f2.data) != 0) {
                 abort();   /* decode and encode disagree */

@@ -83,7 +83,7 @@ static int can_seeds(const char *dir)
     m[7].u.hb.state = NADIR_RWBUS_HB_BOOTUP;
     for (i = 0; i < 8; i++) {
         nadir_can_frame_t f;
-        if (nadir_rwbus_encode(&m[i], &f) != NADIR_OK) {
+        if (nadir_rwbus_encode(&m[i], &f) != 0) {
             fprintf(stderr, "make_seeds: message %zu does not encode\n", i);
             return -1;
         }

@@ -255,7 +255,7 @@ static nadir_can_sock_t inj = {-1, 0, 0, 0, 0, 0, 0};
 static void inject(const nadir_rwbus_msg_t *m)
 {
     nadir_can_frame_t f;
-    if (nadir_rwbus_encode(m, &f) != NADIR_OK || nadir_can_sock_send(&inj, &f) != 0) {
+    if (nadir_rwbus_encode(m, &f) != 0 || nadir_can_sock_send(&inj, &f) != 0) {
         printf("inject: cannot send a %s frame\n", nadir_rwbus_kind_str(m->kind));
         CHECK(0);
     }
