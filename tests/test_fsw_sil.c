@@ -3,6 +3,7 @@
  * environment and frames the flight module publishes, the example
  * controller's law, and a short closed loop in one process over memq://.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -102,22 +103,22 @@ static void test_cfg(void)
     CHECK_NEAR(nadir_vec3_norm(wb), sqrt(NADIR_GM_EARTH_M3_S2 / pow(6878137.0, 3)), 1e-9);
 
     /* errors name the line; nothing half-loaded is used */
-    CHECK_EQ_INT(load_variant("sil_bogus = 1\n", NULL), -1);
-    CHECK_EQ_INT(load_variant("sil_state_hz = 2\n", NULL), -1);            /* twice */
-    CHECK_EQ_INT(load_variant("sil_ap = 500\n", "sil_ap"), -1);             /* range */
-    CHECK_EQ_INT(load_variant("sil_ap = x\n", "sil_ap"), -1);
-    CHECK_EQ_INT(load_variant("sil_ap = 1 2\n", "sil_ap"), -1);
-    CHECK_EQ_INT(load_variant("sil_ap\n", "sil_ap"), -1);
-    CHECK_EQ_INT(load_variant("sil_ctrl_bias_rad_s = 1 2 3\n", "sil_ctrl_bias"), -1);
-    CHECK_EQ_INT(load_variant("sil_init_lvlh_axis = 0 0 0\n", "sil_init_lvlh_axis"), -1);
-    CHECK_EQ_INT(load_variant("sil_ctrl_friction_ff = 0.5\n", "sil_ctrl_friction_ff"), -1);
-    CHECK_EQ_INT(load_variant("sil_ctrl_cmd_timeout_s = 20\n", "sil_ctrl_cmd_timeout_s"), -1);
-    CHECK_EQ_INT(load_variant("bogus_key = 1\n", NULL), -1);                /* scn's check */
+    CHECK_EQ_INT(load_variant("sil_bogus = 1\n", NULL), -EINVAL);
+    CHECK_EQ_INT(load_variant("sil_state_hz = 2\n", NULL), -EINVAL);            /* twice */
+    CHECK_EQ_INT(load_variant("sil_ap = 500\n", "sil_ap"), -ERANGE);             /* range */
+    CHECK_EQ_INT(load_variant("sil_ap = x\n", "sil_ap"), -EINVAL);
+    CHECK_EQ_INT(load_variant("sil_ap = 1 2\n", "sil_ap"), -EINVAL);
+    CHECK_EQ_INT(load_variant("sil_ap\n", "sil_ap"), -EINVAL);
+    CHECK_EQ_INT(load_variant("sil_ctrl_bias_rad_s = 1 2 3\n", "sil_ctrl_bias"), -EINVAL);
+    CHECK_EQ_INT(load_variant("sil_init_lvlh_axis = 0 0 0\n", "sil_init_lvlh_axis"), -EINVAL);
+    CHECK_EQ_INT(load_variant("sil_ctrl_friction_ff = 0.5\n", "sil_ctrl_friction_ff"), -EINVAL);
+    CHECK_EQ_INT(load_variant("sil_ctrl_cmd_timeout_s = 20\n", "sil_ctrl_cmd_timeout_s"), -EINVAL);
+    CHECK_EQ_INT(load_variant("bogus_key = 1\n", NULL), -EINVAL);                /* scn's check */
     CHECK_EQ_INT(load_variant("sil_ap = 4\n", "sil_ap"), 0);
     CHECK_NEAR(g_cfg.indices.ap, 4.0, 0.0);
     {
         FILE *null = fopen("/dev/null", "w");
-        CHECK_EQ_INT(sil_cfg_load("/nonexistent/x.scn", &g_cfg, null), -1);
+        CHECK_EQ_INT(sil_cfg_load("/nonexistent/x.scn", &g_cfg, null), -ENOENT);
         if (null != NULL) {
             fclose(null);
         }
@@ -164,22 +165,22 @@ static void test_cfg_hostile(void)
     FILE *null = fopen("/dev/null", "w");
     int n = 0;
     for (i = 0; i < sizeof sources / sizeof sources[0]; i++, n++) {
-        CHECK_EQ_INT(sil_cfg_load(sources[i], &g_cfg, null != NULL ? null : stderr), -1);
+        CHECK_EQ_INT(sil_cfg_load(sources[i], &g_cfg, null != NULL ? null : stderr), -EINVAL);
     }
     if (null != NULL) {
         fclose(null);
     }
     /* a NUL at the start of a line that would change the mass, in a sil_
      * line, at the very end, and a long NUL prefix before a valid line */
-    CHECK_EQ_INT(load_bytes("\0mass_kg = -5\n", 14, "", 0), -1);
-    CHECK_EQ_INT(load_bytes("", 0, "sil_ap = 4\0\n", 12), -1);
-    CHECK_EQ_INT(load_bytes("", 0, "\0", 1), -1);
+    CHECK_EQ_INT(load_bytes("\0mass_kg = -5\n", 14, "", 0), -EINVAL);
+    CHECK_EQ_INT(load_bytes("", 0, "sil_ap = 4\0\n", 12), -EINVAL);
+    CHECK_EQ_INT(load_bytes("", 0, "\0", 1), -EINVAL);
     memset(big, 0, sizeof big);
-    CHECK_EQ_INT(load_bytes(big, sizeof big, "", 0), -1);
+    CHECK_EQ_INT(load_bytes(big, sizeof big, "", 0), -EINVAL);
     n += 4;
     /* a line one byte over the limit, and one at the limit */
     memset(big, '#', sizeof big);
-    CHECK_EQ_INT(load_bytes(big, SCN_MAX_LINE + 1, "", 0), -1);
+    CHECK_EQ_INT(load_bytes(big, SCN_MAX_LINE + 1, "", 0), -E2BIG);
     big[SCN_MAX_LINE] = '\n';
     CHECK_EQ_INT(load_bytes(big, SCN_MAX_LINE + 1, "", 0), 0);
     n += 2;
@@ -213,10 +214,10 @@ static void test_env(void)
     vrel = nadir_vec3_norm(env.v_rel_icrf_m_s);
     CHECK(vrel > 7612.6 - 500.0 && vrel < 7612.6 + 500.0);
     CHECK(fabs(vrel - 7612.6) > 1.0);
-    CHECK_EQ_INT(fsw_env_compute(NULL, &s, &env, &model), -1);
+    CHECK_EQ_INT(fsw_env_compute(NULL, &s, &env, &model), -EINVAL);
     CHECK_EQ_INT(fsw_env_compute(&ec, &s, &env, NULL), 0);
     ec.atmos_n = 10.0;     /* out of the model's range */
-    CHECK_EQ_INT(fsw_env_compute(&ec, &s, &env, &model), -1);
+    CHECK_EQ_INT(fsw_env_compute(&ec, &s, &env, &model), -ERANGE);
     CHECK(strcmp(model, "atmosphere") == 0);
 
     /* frames: GEOC keeps |r|, geodetic height ~500 km, torques non-zero */
@@ -470,10 +471,15 @@ static void test_loop(void)
     lcm_destroy(l);
     /* a wheel bus that is not there, and a bad URL, fail cleanly */
     o.wheels = "can:nadirnoif0";
-    CHECK_EQ_INT(fsw_init(&f, &g_cfg, &o, &bc, NULL, null != NULL ? null : stderr), -1);
+    {
+        /* no such interface, or (a host without CAN) no such socket family */
+        int rc = fsw_init(&f, &g_cfg, &o, &bc, NULL, null != NULL ? null : stderr);
+        printf("fsw_init on a missing CAN interface: %d (%s)\n", rc, strerror(-rc));
+        CHECK(rc == -ENODEV || rc == -EAFNOSUPPORT);
+    }
     o.wheels = "model";
     bc.url = "bogus://nowhere";
-    CHECK_EQ_INT(fsw_init(&f, &g_cfg, &o, &bc, NULL, null != NULL ? null : stderr), -1);
+    CHECK_EQ_INT(fsw_init(&f, &g_cfg, &o, &bc, NULL, null != NULL ? null : stderr), -EIO);
     if (null != NULL) {
         fclose(null);
     }

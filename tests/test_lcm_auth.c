@@ -272,8 +272,8 @@ static void test_check_auth(void)
         CHECK_EQ_INT((long)kr.n, 0);
         CHECK(sodium_is_zero(kr.key[1], NADIR_KEY_LEN));
     }
-    CHECK_EQ_INT(nadir_lcm_cmd_sign(&m, 0, g_key), -1);
-    CHECK_EQ_INT(nadir_lcm_cmd_sign(&m, 65536, g_key), -1);
+    CHECK_EQ_INT(nadir_lcm_cmd_sign(&m, 0, g_key), -ERANGE);
+    CHECK_EQ_INT(nadir_lcm_cmd_sign(&m, 65536, g_key), -ERANGE);
     CHECK(strcmp(nadir_lcm_reject_str(NADIR_FSW_EVENT_T_REJ_BAD_MAC), "bad-mac") == 0);
     CHECK(strcmp(nadir_lcm_reject_str(NADIR_FSW_EVENT_T_REJ_WINDOW), "out-of-window") == 0);
 }
@@ -384,7 +384,7 @@ static void test_bridge_auth(void)
     wif.poll = fake_poll;
     nadir_bridge_cfg_default(&c);
     limits(&c.lim);
-    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -1);    /* no key, not insecure */
+    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -EINVAL);    /* no key, not insecure */
     c.keys = g_ring;
     CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), 0);
     nadir_keyring_wipe(&c.keys);
@@ -552,7 +552,7 @@ static void expect_key_refused(const char *arg, const char *why_part)
     g_kf++;
     (void)sodium_bin2hex(hex, sizeof hex, g_key, sizeof g_key);
     why[0] = '\0';
-    if (nadir_keyring_add_arg(&kr, arg, why, sizeof why) == -1
+    if (nadir_keyring_add_arg(&kr, arg, why, sizeof why) < 0
         && memcmp(&kr, &ref, sizeof kr) == 0 && strstr(why, why_part) != NULL
         && strstr(why, hex) == NULL && strstr(why, hex + 10) == NULL) {
         g_kf_ok++;
@@ -588,7 +588,7 @@ static void test_key_files(void)
     CHECK_EQ_INT(nadir_keyring_add_arg(&kr, a, why, sizeof why), 0);    /* id 7 too */
     CHECK_EQ_INT(kr.id[1], 7);
     CHECK_EQ_INT((long)kr.n, 2);
-    CHECK_EQ_INT(nadir_keyring_add_arg(&kr, a, why, sizeof why), -1);   /* id twice */
+    CHECK_EQ_INT(nadir_keyring_add_arg(&kr, a, why, sizeof why), -EEXIST);   /* id twice */
     CHECK(strstr(why, "twice") != NULL);
     nadir_keyring_wipe(&kr);
 
@@ -670,7 +670,7 @@ static void test_key_files(void)
         unsigned char key[NADIR_KEY_LEN];
         const char *w = NULL;
         memset(key, k, sizeof key);
-        CHECK_EQ_INT(nadir_keyring_add(&kr, k, key, &w), k <= 4 ? 0 : -1);
+        CHECK_EQ_INT(nadir_keyring_add(&kr, k, key, &w), k <= 4 ? 0 : -E2BIG);
         if (k == 5) {
             CHECK(w != NULL && strstr(w, "too many") != NULL);
         }
@@ -683,12 +683,11 @@ static void test_key_files(void)
     snprintf(p, sizeof p, "%s/fresh", g_dir);
     CHECK_EQ_INT(nadir_key_file_create(p), 0);
     CHECK(stat(p, &st) == 0 && (st.st_mode & 0777) == 0600 && st.st_size == 65);
-    CHECK_EQ_INT(nadir_key_file_create(p), -1);
-    CHECK_EQ_INT(errno, EEXIST);
+    CHECK_EQ_INT(nadir_key_file_create(p), -EEXIST);
     snprintf(bad, sizeof bad, "%s/link2", g_dir);
     snprintf(a, sizeof a, "%s/target", g_dir);
     CHECK(symlink(a, bad) == 0);
-    CHECK_EQ_INT(nadir_key_file_create(bad), -1);
+    CHECK_EQ_INT(nadir_key_file_create(bad), -EEXIST);   /* O_EXCL: the link exists */
     CHECK(access(a, F_OK) != 0);
     umask(um);
     memset(&kr, 0, sizeof kr);
@@ -713,9 +712,9 @@ static void test_key_files(void)
         CHECK_EQ_INT(c.insecure, 1);
         i = 1;
         argv[2] = g_dir;
-        CHECK_EQ_INT(nadir_lcm_opt(4, argv, &i, &c, null), -1);
+        CHECK_EQ_INT(nadir_lcm_opt(4, argv, &i, &c, null), -EINVAL);
         i = 1;
-        CHECK_EQ_INT(nadir_lcm_opt(2, argv, &i, &c, null), -1);   /* no value */
+        CHECK_EQ_INT(nadir_lcm_opt(2, argv, &i, &c, null), -EINVAL);   /* no value */
         nadir_keyring_wipe(&c.keys);
         if (null != NULL) {
             fclose(null);

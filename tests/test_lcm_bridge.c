@@ -363,32 +363,32 @@ static void test_bridge(void)
     /* bad configurations */
     bridge_cfg(&c);
     c.lim.n_wheels = 0;
-    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -1);
+    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -EINVAL);
     bridge_cfg(&c);
     c.lim.n_wheels = 9;
-    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -1);
+    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -EINVAL);
     bridge_cfg(&c);
     c.chan_cmd[0] = '\0';
-    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -1);
+    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -EINVAL);
     bridge_cfg(&c);
     c.lim.max_torque_N_m[2] = 0.0;
-    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -1);
+    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -EINVAL);
     bridge_cfg(&c);
     c.lim.max_speed_rad_s[1] = NAN;
-    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -1);
+    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -EINVAL);
     bridge_cfg(&c);
     c.lim.timeout_max_s = 0.0;
-    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -1);
+    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -EINVAL);
     bridge_cfg(&c);
     c.insecure = 0;     /* no key and not insecure */
-    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -1);
+    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -EINVAL);
     bridge_cfg(&c);
     c.lim.seq_window = 0;
-    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -1);
+    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -EINVAL);
     bridge_cfg(&c);
     c.lim.max_age_s = NAN;
-    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -1);
-    CHECK_EQ_INT(nadir_bridge_init(NULL, &c, l, wif), -1);
+    CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), -EINVAL);
+    CHECK_EQ_INT(nadir_bridge_init(NULL, &c, l, wif), -EINVAL);
     CHECK_EQ_INT(fk.n_cmd, 0);
 
     /* start: safe mode, an IDLE command to the wheels */
@@ -512,12 +512,12 @@ static void test_bridge(void)
     x.pointing_error_rad = 0.25;
     CHECK_EQ_INT(nadir_bridge_publish_state(&b, &s, 4, &x), 0);
     CHECK_EQ_INT(nadir_bridge_publish_state(&b, &s, 4, &x), 0);
-    CHECK_EQ_INT(nadir_bridge_publish_state(&b, &s, 9, &x), -1);
+    CHECK_EQ_INT(nadir_bridge_publish_state(&b, &s, 9, &x), -E2BIG);
     for (i = 0; i < 4; i++) {
         (void)fake_poll(NULL, 5, st, 4);
     }
     CHECK_EQ_INT(nadir_bridge_publish_status(&b, st, 4), 0);
-    CHECK_EQ_INT(nadir_bridge_publish_status(&b, st, 9), -1);
+    CHECK_EQ_INT(nadir_bridge_publish_status(&b, st, 9), -E2BIG);
     CHECK_EQ_INT(nadir_bridge_event(&b, NADIR_FSW_EVENT_T_KIND_HEALTH, 0, 0, -1, 0.0, 0), 0);
     while (lcm_handle_timeout(l, 0) > 0) {
     }
@@ -640,8 +640,8 @@ static void test_log(void)
     bridge_cfg(&c);
     CHECK_EQ_INT(nadir_bridge_init(&b, &c, l, wif), 0);
     CHECK_EQ_INT(nadir_bridge_open_log(&b, file), 0);
-    CHECK_EQ_INT(nadir_bridge_open_log(&b, file), -1);    /* already open */
-    CHECK_EQ_INT(nadir_bridge_open_log(NULL, file), -1);
+    CHECK_EQ_INT(nadir_bridge_open_log(&b, file), -EBUSY);    /* already open */
+    CHECK_EQ_INT(nadir_bridge_open_log(NULL, file), -EINVAL);
     good_cmd(&m, 1);
     send(l, &m);
     (void)nadir_bridge_poll(&b, 100);
@@ -706,12 +706,12 @@ static void test_opts(void)
     CHECK_EQ_INT(nadir_lcm_opt(7, argv, &i, &c, null), 0);
     CHECK_EQ_INT(i, 5);
     i = 6;
-    CHECK_EQ_INT(nadir_lcm_opt(7, argv, &i, &c, null), -1);   /* no value */
+    CHECK_EQ_INT(nadir_lcm_opt(7, argv, &i, &c, null), -EINVAL);   /* no value */
     memset(longname, 'A', sizeof longname - 1);
     longname[sizeof longname - 1] = '\0';
     argv[4] = longname;
     i = 3;
-    CHECK_EQ_INT(nadir_lcm_opt(7, argv, &i, &c, null), -1);   /* too long */
+    CHECK_EQ_INT(nadir_lcm_opt(7, argv, &i, &c, null), -EINVAL);   /* too long */
     CHECK(strcmp(c.chan_cmd, "CMD2") == 0);
     if (null != NULL) {
         fclose(null);

@@ -81,6 +81,7 @@ static void on_signal(int sig)
 static int key_make(void)
 {
     struct sigaction sa;
+    int rc;
     memcpy(g_key_dir, "/tmp/nadir-sil-key-XXXXXX", sizeof "/tmp/nadir-sil-key-XXXXXX");
     if (mkdtemp(g_key_dir) == NULL) {
         fprintf(stderr, "nadir-sil: cannot make a key directory: %s\n", strerror(errno));
@@ -93,8 +94,9 @@ static int key_make(void)
     g_key_made = 1;
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
-    if (nadir_key_file_create(g_key_path) != 0) {
-        fprintf(stderr, "nadir-sil: cannot write the run's key: %s\n", strerror(errno));
+    rc = nadir_key_file_create(g_key_path);
+    if (rc != 0) {
+        fprintf(stderr, "nadir-sil: cannot write the run's key: %s\n", strerror(-rc));
         (void)rmdir(g_key_dir);
         g_key_made = 0;
         return -1;

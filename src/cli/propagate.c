@@ -106,20 +106,21 @@ static int target_ok(const char *path)
     struct stat st;
     if (path[0] == '\0') {
         fprintf(stderr, "nadir propagate: -o: empty path\n");
-        return -1;
+        return -EINVAL;
     }
     if (lstat(path, &st) != 0) {
-        if (errno == ENOENT) {
+        int e = errno;
+        if (e == ENOENT) {
             return 0;
         }
-        fprintf(stderr, "nadir propagate: -o '%s': %s\n", path, strerror(errno));
-        return -1;
+        fprintf(stderr, "nadir propagate: -o '%s': %s\n", path, strerror(e));
+        return -e;
     }
     if (!S_ISREG(st.st_mode)) {
         fprintf(stderr, "nadir propagate: -o '%s' is %s: only a regular file is "
                         "replaced (remove it, or give another path)\n", path,
                 kind(st.st_mode));
-        return -1;
+        return -EINVAL;
     }
     return 0;
 }
@@ -186,7 +187,7 @@ static int finish_tmp(FILE *out, char *tmp_path, const char *out_path, int ok)
     }
     if (!ok) {
         (void)unlink(tmp_path);
-        rc = -1;
+        rc = -EIO;
     }
     g_tmp_path = NULL;
     block_signals(0, &old);
@@ -223,7 +224,7 @@ static int row(FILE *f, const scn_t *sc, const nadir_state_t *s)
         || nadir_state_w_body(s, wb) != NADIR_OK) {
         fprintf(stderr, "nadir propagate: the row at t = %.17g s cannot be computed\n",
                 nadir_time_diff_s(s->t, sc->t0));
-        return -2;
+        return -EDOM;
     }
     fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
                "%.17g,%.17g,%.17g,%.17g,%.17g,%u",
@@ -233,7 +234,7 @@ static int row(FILE *f, const scn_t *sc, const nadir_state_t *s)
     for (n = 0; n < sc->sc.n_wheels; n++) {
         fprintf(f, ",%.17g", s->wheel_speed_rad_s[n]);
     }
-    return (fputc('\n', f) == EOF || ferror(f)) ? -1 : 0;
+    return (fputc('\n', f) == EOF || ferror(f)) ? -EIO : 0;
 }
 
 static void warn_flags(uint32_t new_flags, double t_s)
@@ -345,7 +346,7 @@ int cmd_propagate(int argc, char **argv)
     header(out, sc.sc.n_wheels);
     if ((i = row(out, &sc, &s)) != 0) {
         rc = 1;
-        wr_err = (i == -1);
+        wr_err = (i == -EIO);
     } else {
         rows++;
     }
@@ -377,7 +378,7 @@ int cmd_propagate(int argc, char **argv)
         if (k % sc.output_every == 0) {
             if ((i = row(out, &sc, &s)) != 0) {
                 rc = 1;
-                wr_err = (i == -1);
+                wr_err = (i == -EIO);
             } else {
                 rows++;
             }

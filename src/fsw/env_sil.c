@@ -3,6 +3,8 @@
  */
 #include "env_sil.h"
 
+#include "adapter_errno.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -18,12 +20,18 @@ static int earth_at(nadir_time_t t, const nadir_eop_t *eop, double icrf_to_itrs[
 {
     double tt1, tt2, u1, u2;
     uint32_t flags = 0;
+    nadir_status_t st;
     nadir_time_tt_jd(t, &tt1, &tt2);
-    if (nadir_time_ut1_jd(t, eop->dut1_s, &u1, &u2, &flags) < 0
-        || nadir_earth_icrf_to_itrs(tt1, tt2, u1, u2, eop->xp_rad, eop->yp_rad,
-                                    eop->dx_rad, eop->dy_rad, icrf_to_itrs) != NADIR_OK
-        || nadir_earth_omega_itrs(eop->xp_rad, eop->yp_rad, w_itrs) != NADIR_OK) {
-        return -1;
+    st = nadir_time_ut1_jd(t, eop->dut1_s, &u1, &u2, &flags);
+    if (st >= 0) {
+        st = nadir_earth_icrf_to_itrs(tt1, tt2, u1, u2, eop->xp_rad, eop->yp_rad,
+                                      eop->dx_rad, eop->dy_rad, icrf_to_itrs);
+    }
+    if (st >= 0) {
+        st = nadir_earth_omega_itrs(eop->xp_rad, eop->yp_rad, w_itrs);
+    }
+    if (st < 0) {
+        return nadir_adapter_errno(st);
     }
     nadir_mat3_tmul_vec(icrf_to_itrs, w_itrs, w_icrf);
     return 0;
@@ -39,6 +47,7 @@ int fsw_env_compute(const fsw_env_cfg_t *cfg, const nadir_state_t *s,
     nadir_env_t e;
     nadir_status_t st;
     const char *dummy;
+    int rc;
 
     if (model == NULL) {
         model = &dummy;
@@ -46,30 +55,35 @@ int fsw_env_compute(const fsw_env_cfg_t *cfg, const nadir_state_t *s,
     *model = "";
     if (cfg == NULL || s == NULL || env == NULL) {
         *model = "arguments";
-        return -1;
+        return -EINVAL;
     }
     r = s->pos[NADIR_FRAME_ICRF].r_m;
     v = s->pos[NADIR_FRAME_ICRF].v_m_s;
-    if (earth_at(s->t, &cfg->eop, m, w_itrs, w_icrf) != 0) {
+    rc = earth_at(s->t, &cfg->eop, m, w_itrs, w_icrf);
+    if (rc != 0) {
         *model = "Earth orientation";
-        return -1;
+        return rc;
     }
     nadir_time_tt_jd(s->t, &tt1, &tt2);
-    if (nadir_ephem_sun(tt1, tt2, r_sun, NULL) != NADIR_OK) {
+    st = nadir_ephem_sun(tt1, tt2, r_sun, NULL);
+    if (st != NADIR_OK) {
         *model = "Sun ephemeris";
-        return -1;
+        return nadir_adapter_errno(st);
     }
-    if (nadir_ephem_shadow(r, r_sun, NULL, &illum) != NADIR_OK
-        || nadir_ephem_solar_flux(r, r_sun, &flux) != NADIR_OK) {
+    st = nadir_ephem_shadow(r, r_sun, NULL, &illum);
+    if (st == NADIR_OK) {
+        st = nadir_ephem_solar_flux(r, r_sun, &flux);
+    }
+    if (st != NADIR_OK) {
         *model = "shadow/flux";
-        return -1;
+        return nadir_adapter_errno(st);
     }
     nadir_mat3_mul_vec(m, r, r_itrs);
     nadir_mat3_mul_vec(m, r_sun, sun_itrs);
     st = nadir_atmos_hp_density_itrs(r_itrs, sun_itrs, cfg->atmos_n, &cfg->indices, &rho);
     if (st < 0) {
         *model = "atmosphere";
-        return -1;
+        return nadir_adapter_errno(st);
     }
     nadir_env_default(&e);
     e.density_kg_m3 = rho;
@@ -95,14 +109,20 @@ int fsw_frames_sync(const nadir_prop_t *p, const nadir_env_t *env,
     double inertia[3][3];
     double vn, qv;
     nadir_time_t t = s->t;
+    nadir_status_t st;
+    int rc;
 
     memset(tel, 0, sizeof *tel);
     s->valid = NADIR_FRAME_BIT(NADIR_FRAME_ICRF);
-    if (nadir_time_to_mjd_utc(t, &tel->mjd_utc, NULL) < 0) {
-        return -1;
+    st = nadir_time_to_mjd_utc(t, &tel->mjd_utc, NULL);
+    if (st < 0) {
+        return nadir_adapter_errno(st);
     }
-    if (earth_at(t, &p->cfg.eop, m, w_itrs, w_icrf) != 0
-        || nadir_earth_pv_icrf_to_itrs(m, w_itrs, pi->r_m, pi->v_m_s,
+    rc = earth_at(t, &p->cfg.eop, m, w_itrs, w_icrf);
+    if (rc != 0) {
+        return rc;
+    }
+    if (nadir_earth_pv_icrf_to_itrs(m, w_itrs, pi->r_m, pi->v_m_s,
                                        s->pos[NADIR_FRAME_GEOC].r_m,
                                        s->pos[NADIR_FRAME_GEOC].v_m_s) != NADIR_OK
         || nadir_geo_itrs_to_geodetic(s->pos[NADIR_FRAME_GEOC].r_m, &tel->lat_rad,
@@ -110,7 +130,7 @@ int fsw_frames_sync(const nadir_prop_t *p, const nadir_env_t *env,
         || nadir_geo_icrf_to_lvlh(pi->r_m, pi->v_m_s, l) != NADIR_OK
         || nadir_geo_lvlh_rate(pi->r_m, pi->v_m_s, pi->a_m_s2, w_l_icrf,
                                w_l_lvlh) != NADIR_OK) {
-        return -1;
+        return -EDOM;   /* frames of a state the core accepted: not expected */
     }
     /* GEOC: acceleration left zero; attitude relative to the ITRS:
      * R_itrs_body = R_icrf_body M^T, rate w_B - w_E, ITRS coordinates. */

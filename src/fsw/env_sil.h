@@ -49,8 +49,9 @@ typedef struct {
 
 /**
  * Environment at the epoch and position of s (its ICRF parts).
- * Returns 0, or -1 when a model rejects the input (env untouched); *model
- * then names the model (static string).
+ * Returns 0; -EINVAL (NULL cfg, s or env); the refusal of a model through
+ * nadir_adapter_errno (env untouched; *model then names the model, a
+ * static string).
  */
 int fsw_env_compute(const fsw_env_cfg_t *cfg, const nadir_state_t *s,
                     nadir_env_t *env, const char **model);
@@ -70,7 +71,9 @@ typedef struct {
  * velocity and attitude relative to the ITRS; attitude and rate relative
  * to LVLH) and set their valid bits; compute tel (geodetic coordinates,
  * pointing error, the environmental torques of env at this attitude).
- * Returns 0, or -1 (nothing set in valid beyond ICRF; tel partly zero).
+ * Returns 0, or the core's refusal through nadir_adapter_errno (-EDOM
+ * for a state whose frames cannot be formed; nothing set in valid beyond
+ * ICRF; tel partly zero).
  */
 int fsw_frames_sync(const nadir_prop_t *p, const nadir_env_t *env,
                     nadir_state_t *s, fsw_tel_t *tel);

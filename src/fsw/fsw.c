@@ -2,6 +2,7 @@
  * fsw.c - the flight module (fsw.h).
  */
 #include "fsw.h"
+#include "adapter_errno.h"
 #include "host_clock.h"
 
 #include <errno.h>
@@ -44,7 +45,7 @@ static int adopt_bus_speeds(fsw_t *f, FILE *err)
     ready = fsw_wheels_wait_ready(&f->wheels, f->opt.wheels_wait_s, st, n);
     if (ready < 0) {
         fprintf(err, "nadir-fsw: wheels '%s': %s\n", f->opt.wheels, strerror(-ready));
-        return -1;
+        return ready;
     }
     for (i = 0; i < n; i++) {
         int up = st[i].state == NADIR_WHEEL_STATE_OP && st[i].t_status_ns != 0;
@@ -66,7 +67,7 @@ static int adopt_bus_speeds(fsw_t *f, FILE *err)
     if (rs != NADIR_OK) {
         fprintf(err, "nadir-fsw: initial state with the bus speeds rejected (%s)\n",
                 nadir_status_str(rs));
-        return -1;
+        return nadir_adapter_errno(rs);
     }
     return 0;
 }
@@ -154,7 +155,7 @@ int fsw_init(fsw_t *f, const sil_cfg_t *cfg, const fsw_opts_t *o,
     if (rc != 0) {
         fprintf(err, "nadir-fsw: wheels '%s': %s\n", o->wheels,
                 rc == -ENOTSUP ? "backend not built into this program" : strerror(-rc));
-        return -1;
+        return rc;
     }
     if (fsw_wheels_realtime(&f->wheels) && !f->opt.realtime) {
         /* the wheels on a bus run on the wall clock, so must the plant */
@@ -176,11 +177,12 @@ int fsw_init(fsw_t *f, const sil_cfg_t *cfg, const fsw_opts_t *o,
     if (st != NADIR_OK) {
         fprintf(err, "nadir-fsw: spacecraft rejected (%s)\n", nadir_status_str(st));
         fsw_wheels_close(&f->wheels);
-        return -1;
+        return nadir_adapter_errno(st);
     }
-    if (sil_cfg_initial_state(cfg, &f->prop, &f->s, err) != 0) {
+    rc = sil_cfg_initial_state(cfg, &f->prop, &f->s, err);
+    if (rc != 0) {
         fsw_wheels_close(&f->wheels);
-        return -1;
+        return rc;
     }
     f->dt_s = cfg->scn.step_s;
     dur = o->duration_s > 0.0 ? o->duration_s : cfg->scn.duration_s;
@@ -189,14 +191,14 @@ int fsw_init(fsw_t *f, const sil_cfg_t *cfg, const fsw_opts_t *o,
         fprintf(err, "nadir-fsw: duration %g s is shorter than one step (%g s)\n", dur,
                 f->dt_s);
         fsw_wheels_close(&f->wheels);
-        return -1;
+        return -ERANGE;
     }
     /* the integrator's start-up before the loop, not in its first period */
     st = nadir_prop_start(&f->prop, &f->s, f->dt_s);
     if (st != NADIR_OK) {
         fprintf(err, "nadir-fsw: initial state rejected (%s)\n", nadir_status_str(st));
         fsw_wheels_close(&f->wheels);
-        return -1;
+        return nadir_adapter_errno(st);
     }
     f->every_state = every(o->state_hz > 0.0 ? o->state_hz : cfg->state_hz, f->dt_s);
     f->every_status = every(cfg->status_hz, f->dt_s);
@@ -206,9 +208,10 @@ int fsw_init(fsw_t *f, const sil_cfg_t *cfg, const fsw_opts_t *o,
     f->env_cfg.atmos_n = f->prop.cfg.hp_exponent;
     f->env_cfg.eop = f->prop.cfg.eop;
     nadir_env_default(&f->env);
-    if (fsw_wheels_realtime(&f->wheels) && adopt_bus_speeds(f, err) != 0) {
+    rc = fsw_wheels_realtime(&f->wheels) ? adopt_bus_speeds(f, err) : 0;
+    if (rc != 0) {
         fsw_wheels_close(&f->wheels);
-        return -1;
+        return rc;
     }
 
     bc = *bcfg;
@@ -228,14 +231,16 @@ int fsw_init(fsw_t *f, const sil_cfg_t *cfg, const fsw_opts_t *o,
                 bcfg->keys.n == 0 && !bcfg->insecure ? "; no command key and not insecure"
                                                      : "");
         fsw_wheels_close(&f->wheels);
-        return -1;
+        return rc;
     }
     nadir_bridge_set_time(&f->bridge, 0, f->s.t.tt_ns);
-    if (o->log_path != NULL && nadir_bridge_open_log(&f->bridge, o->log_path) != 0) {
-        fprintf(err, "nadir-fsw: cannot write the LCM log %s\n", o->log_path);
+    rc = o->log_path != NULL ? nadir_bridge_open_log(&f->bridge, o->log_path) : 0;
+    if (rc != 0) {
+        fprintf(err, "nadir-fsw: cannot write the LCM log %s: %s\n", o->log_path,
+                strerror(-rc));
         nadir_bridge_close(&f->bridge);
         fsw_wheels_close(&f->wheels);
-        return -1;
+        return rc;
     }
     f->wall_start_s = nadir_clock_mono_s();
     f->cpu_start_s = nadir_clock_process_cpu_s();
@@ -316,8 +321,9 @@ static int serve_until(fsw_t *f, double deadline_s)
             ms = FSW_BUS_SERVICE_MS;
         }
         if (poll(&pfd, 1, ms) > 0) {
-            if (nadir_bridge_poll(&f->bridge, 0) < 0) {
-                return -1;
+            int rc = nadir_bridge_poll(&f->bridge, 0);
+            if (rc < 0) {
+                return rc;
             }
         }
         service_bus(f);
@@ -330,13 +336,15 @@ static int serve_until(fsw_t *f, double deadline_s)
 static int pace(fsw_t *f, long k_next, FILE *err)
 {
     double deadline = f->wall_start_s + (double)k_next * f->dt_s;
+    int rc;
     if (nadir_clock_mono_s() > deadline) {
         f->overruns++;
         return 0;
     }
-    if (serve_until(f, deadline) != 0) {
+    rc = serve_until(f, deadline);
+    if (rc != 0) {
         fprintf(err, "nadir-fsw: LCM receive failed\n");
-        return -1;
+        return rc;
     }
     return 0;
 }
@@ -379,9 +387,10 @@ int fsw_iterate(fsw_t *f, FILE *err)
     }
     f->now_ns = (uint64_t)llround((double)f->k * f->dt_s * 1e9);
     nadir_bridge_set_time(&f->bridge, f->now_ns, f->s.t.tt_ns);
-    if (nadir_bridge_poll(&f->bridge, 0) < 0) {
+    rc = nadir_bridge_poll(&f->bridge, 0);
+    if (rc < 0) {
         fprintf(err, "nadir-fsw: LCM receive failed\n");
-        return -1;
+        return rc;
     }
     (void)nadir_bridge_tick(&f->bridge);
 
@@ -429,9 +438,10 @@ int fsw_iterate(fsw_t *f, FILE *err)
                     f->lockstep_misses++;
                     break;
                 }
-                if (nadir_bridge_poll(&f->bridge, (int)ceil(left * 1e3)) < 0) {
+                rc = nadir_bridge_poll(&f->bridge, (int)ceil(left * 1e3));
+                if (rc < 0) {
                     fprintf(err, "nadir-fsw: LCM receive failed\n");
-                    return -1;
+                    return rc;
                 }
             }
             /* the answer may have changed the wheels' setpoints */
@@ -453,8 +463,9 @@ int fsw_iterate(fsw_t *f, FILE *err)
         /* bus wheels: the step's torques are the momentum the wheels
          * exchange over it, known at its end: wait it out on the wall
          * clock (serving LCM and the bus), then poll */
-        if (pace(f, f->k + 1, err) != 0) {
-            return -1;
+        rc = pace(f, f->k + 1, err);
+        if (rc != 0) {
+            return rc;
         }
         rc = f->wheels.wif.poll(f->wheels.wif.ctx, f->now_ns, f->wst, n);
         if (rc != 0) {
@@ -480,15 +491,18 @@ int fsw_iterate(fsw_t *f, FILE *err)
     if (st < 0) {
         fprintf(err, "nadir-fsw: propagator step %ld failed (%s)\n", f->k,
                 nadir_status_str(st));
-        return -1;
+        return nadir_adapter_errno(st);
     }
     nadir_bridge_note_step(&f->bridge, f->s.flags, cpu_pre + nadir_clock_thread_cpu_s() - c0);
     f->k++;
     if (f->opt.progress) {
         progress(f, f->k == f->n_steps);
     }
-    if (f->opt.realtime && !bus && pace(f, f->k, err) != 0) {
-        return -1;
+    if (f->opt.realtime && !bus) {
+        int rp = pace(f, f->k, err);
+        if (rp != 0) {
+            return rp;
+        }
     }
     return f->k < f->n_steps ? 1 : 0;
 }
@@ -499,7 +513,7 @@ int fsw_run(fsw_t *f, FILE *err)
     do {
         rc = fsw_iterate(f, err);
     } while (rc > 0);
-    return rc < 0 ? -1 : 0;
+    return rc < 0 ? rc : 0;
 }
 
 void fsw_finish(fsw_t *f, FILE *err)

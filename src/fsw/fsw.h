@@ -93,17 +93,23 @@ void fsw_opts_default(fsw_opts_t *o);
 
 /**
  * Set up the flight module for cfg (kept by pointer: must outlive f) on
- * the bus lcm (NULL: the bridge creates one from url).  Returns 0 or -1
- * with a message on err.
+ * the bus lcm (NULL: the bridge creates one from url).  Returns 0, or a
+ * negative errno value with a message on err: what the wheels, the SIL
+ * configuration or the bridge returned, -ERANGE (a duration shorter than
+ * one step), the core's refusal of the spacecraft or the initial state
+ * through nadir_adapter_errno.  Nothing is left open on a refusal.
  */
 int fsw_init(fsw_t *f, const sil_cfg_t *cfg, const fsw_opts_t *o,
              const nadir_bridge_cfg_t *bcfg, lcm_t *lcm, FILE *err);
 
-/** Run every step (or until f->stop).  Returns 0, or -1 on a failure. */
+/** Run every step (or until f->stop).  Returns 0, or the negative errno
+ *  value of the failing iteration. */
 int fsw_run(fsw_t *f, FILE *err);
 
 /** One loop iteration (see the top).  Returns 1 while steps remain, 0 at
- *  the end, -1 on a failure. */
+ *  the end, a negative errno value on a failure (message on err): the
+ *  bridge's (-EIO: LCM receive), the core's refusal of the step through
+ *  nadir_adapter_errno. */
 int fsw_iterate(fsw_t *f, FILE *err);
 
 /** Final health event, STOP event, summary line on err; closes the bridge. */

@@ -3,6 +3,7 @@
  */
 #include "silcfg.h"
 
+#include "adapter_errno.h"
 #include "input.h"
 #include "scenario.h"
 
@@ -100,25 +101,25 @@ static int sil_line(sil_cfg_t *c, const char *path, long ln, char *key,
     }
     if (k == SK_COUNT) {
         fprintf(err, "%s:%ld: unknown key '%s'\n", path, ln, key);
-        return -1;
+        return -EINVAL;
     }
     if (seen[k] != 0) {
         fprintf(err, "%s:%ld: key '%s': given twice (first on line %ld)\n",
                 path, ln, key, seen[k]);
-        return -1;
+        return -EINVAL;
     }
     seen[k] = ln;
     if (numbers(val, v, keys[k].nmax, &got) != 0 || got < keys[k].nmin) {
         fprintf(err, "%s:%ld: key '%s': want %zu%s finite number%s\n", path, ln,
                 key, keys[k].nmin, keys[k].nmax > keys[k].nmin ? " or more" : "",
                 keys[k].nmin == 1 && keys[k].nmax == 1 ? "" : "s");
-        return -1;
+        return -EINVAL;
     }
     for (i = 0; i < got; i++) {
         if (!(v[i] >= keys[k].lo && v[i] <= keys[k].hi)) {
             fprintf(err, "%s:%ld: key '%s': %.17g outside [%g, %g]\n", path, ln,
                     key, v[i], keys[k].lo, keys[k].hi);
-            return -1;
+            return -ERANGE;
         }
     }
     switch (k) {
@@ -130,7 +131,7 @@ static int sil_line(sil_cfg_t *c, const char *path, long ln, char *key,
         double n = nadir_vec3_norm(v);
         if (!(n > 0.0)) {
             fprintf(err, "%s:%ld: key '%s': must not be zero\n", path, ln, key);
-            return -1;
+            return -EINVAL;
         }
         nadir_vec3_scale(v, 1.0 / n, c->init_lvlh_axis);
         break;
@@ -158,7 +159,7 @@ static int sil_line(sil_cfg_t *c, const char *path, long ln, char *key,
     case SK_FRICTION:
         if (v[0] != 0.0 && v[0] != 1.0) {
             fprintf(err, "%s:%ld: key '%s': must be 0 or 1\n", path, ln, key);
-            return -1;
+            return -EINVAL;
         }
         c->ctrl_friction_ff = v[0] != 0.0;
         break;
@@ -187,12 +188,13 @@ int sil_cfg_load(const char *path, sil_cfg_t *c, FILE *err)
     fd = in_open(path, why, sizeof why);
     if (fd < 0) {
         fprintf(err, "%s: %s\n", path, why);
-        return -1;
+        return fd;
     }
-    if (in_init(&rd, fd, NULL, &lim) != 0) {
+    rc = in_init(&rd, fd, NULL, &lim);
+    if (rc != 0) {
         fprintf(err, "%s: %s\n", path, rd.why);
         (void)close(fd);
-        return -1;
+        return rc;
     }
     /* Copy the file, blanking the sil_ lines (after parsing them); bound:
      * SCN_MAX_LINES lines and SIL_MAX_FILE bytes (in_line stops there). */
@@ -211,12 +213,13 @@ int sil_cfg_load(const char *path, sil_cfg_t *c, FILE *err)
             if (eq == NULL) {
                 fprintf(err, "%s:%ld: expected 'key = value'\n", path, ln);
                 (void)close(fd);
-                return -1;
+                return -EINVAL;
             }
             *eq = '\0';
-            if (sil_line(c, path, ln, scn_trim(p), scn_trim(eq + 1), seen, err) != 0) {
+            rc = sil_line(c, path, ln, scn_trim(p), scn_trim(eq + 1), seen, err);
+            if (rc != 0) {
                 (void)close(fd);
-                return -1;
+                return rc;
             }
             l = 0;
         }
@@ -232,22 +235,23 @@ int sil_cfg_load(const char *path, sil_cfg_t *c, FILE *err)
         } else {
             fprintf(err, "%s: %s\n", path, rd.why);
         }
-        return -1;
+        return got;
     }
     text[len] = '\0';
     if (len == 0) {
         fprintf(err, "%s: empty\n", path);
-        return -1;
+        return -EINVAL;
     }
     mem = fmemopen(text, len, "r");
     if (mem == NULL) {
-        fprintf(err, "%s: %s\n", path, strerror(errno));
-        return -1;
+        int e = errno;
+        fprintf(err, "%s: %s\n", path, strerror(e));
+        return -e;
     }
     rc = scn_parse(mem, path, &c->scn, err);
     fclose(mem);
     if (rc != 0) {
-        return -1;
+        return rc;
     }
     /* One atmosphere for the run (the propagator's, for the orbit's drag
      * and the attitude's torques): sil_f107_sfu, sil_f107a_sfu and sil_ap,
@@ -267,12 +271,12 @@ int sil_cfg_load(const char *path, sil_cfg_t *c, FILE *err)
     if (c->have_ctrl_bias != 0 && (size_t)c->have_ctrl_bias != c->scn.sc.n_wheels) {
         fprintf(err, "%s:%ld: key 'sil_ctrl_bias_rad_s': %d speeds for %zu wheels\n",
                 path, seen[SK_BIAS], c->have_ctrl_bias, c->scn.sc.n_wheels);
-        return -1;
+        return -EINVAL;
     }
     if (c->ctrl_cmd_timeout_s > c->cmd_timeout_max_s) {
         fprintf(err, "%s: sil_ctrl_cmd_timeout_s (%g s) above sil_cmd_timeout_max_s (%g s)\n",
                 path, c->ctrl_cmd_timeout_s, c->cmd_timeout_max_s);
-        return -1;
+        return -EINVAL;
     }
     return 0;
 }
@@ -295,7 +299,7 @@ int sil_cfg_initial_state(const sil_cfg_t *c, const nadir_prop_t *p,
         }
         if (st != NADIR_OK) {
             fprintf(err, "initial state: no LVLH frame (%s)\n", nadir_status_str(st));
-            return -1;
+            return nadir_adapter_errno(st);
         }
         /* q of LVLH relative to ICRF; the body is LVLH turned by the error
          * about an LVLH axis: q_icrf_body = q_icrf_lvlh (x) q_lvlh_body. */
@@ -312,7 +316,7 @@ int sil_cfg_initial_state(const sil_cfg_t *c, const nadir_prop_t *p,
                           w_body, c->scn.wheel_speed_rad_s);
     if (st != NADIR_OK) {
         fprintf(err, "initial state rejected (%s)\n", nadir_status_str(st));
-        return -1;
+        return nadir_adapter_errno(st);
     }
     return 0;
 }

@@ -63,15 +63,18 @@ typedef struct {
 
 /**
  * Read and check a SIL scenario.  On error writes one message naming the
- * file, line and key to err and returns -1; on success fills c (with the
- * defaults of docs/lcm.md for every sil_ key not given) and returns 0.
+ * file, line and key to err and returns a negative errno value: -EINVAL
+ * (a bad key, value or file, and whatever scn_parse refuses), -ERANGE (a
+ * sil_ value outside its range), what input.h's reader returns (the open,
+ * -E2BIG over a limit, -ETIMEDOUT); on success fills c (with the defaults
+ * of docs/lcm.md for every sil_ key not given) and returns 0.
  */
 int sil_cfg_load(const char *path, sil_cfg_t *c, FILE *err);
 
 /**
  * Initial state of the run: the scenario's ICRF state, or (sil_init_lvlh_*)
- * the LVLH attitude turned by the initial error.  Returns 0, or -1 with a
- * message on err.
+ * the LVLH attitude turned by the initial error.  Returns 0, or the core's
+ * refusal through nadir_adapter_errno with a message on err.
  */
 int sil_cfg_initial_state(const sil_cfg_t *c, const nadir_prop_t *p,
                           nadir_state_t *s, FILE *err);

@@ -3,6 +3,8 @@
  */
 #include "bridge.h"
 
+#include <errno.h>
+
 #include <dirent.h>
 #include <math.h>
 #include <stdio.h>
@@ -159,15 +161,15 @@ static int publish(nadir_bridge_t *b, const char *chan, int len)
     int rc = 0;
     if (len < 0) {
         b->cnt.publish_errors++;
-        return -1;
+        return -EINVAL;     /* the message did not encode */
     }
     if (lcm_publish(b->lcm, chan, b->buf, (unsigned int)len) != 0) {
         b->cnt.publish_errors++;
-        rc = -1;
+        rc = -EIO;
     }
     if (b->log != NULL && lcm_publish(b->log, chan, b->buf, (unsigned int)len) != 0) {
         b->cnt.publish_errors++;
-        rc = -1;
+        rc = -EIO;
     }
     return rc;
 }
@@ -296,6 +298,7 @@ static int send_safe(nadir_bridge_t *b)
 {
     nadir_wheel_cmd_t c;
     size_t i;
+    int rc;
     memset(&c, 0, sizeof c);
     c.n = b->cfg.lim.n_wheels;
     for (i = 0; i < c.n; i++) {
@@ -309,11 +312,12 @@ static int send_safe(nadir_bridge_t *b)
     if (b->wif.command == NULL) {
         return 0;
     }
-    if (b->wif.command(b->wif.ctx, &c, b->now_ns) != 0) {
+    rc = b->wif.command(b->wif.ctx, &c, b->now_ns);
+    if (rc != 0) {
         b->cnt.wheel_if_errors++;
         (void)nadir_bridge_event(b, NADIR_FSW_EVENT_T_KIND_WHEEL_IF_ERROR, 0,
                                  b->last_seq, -1, 0.0, 0);
-        return -1;
+        return rc < 0 ? rc : -EIO;
     }
     return 0;
 }
@@ -391,8 +395,11 @@ int nadir_bridge_init(nadir_bridge_t *b, const nadir_bridge_cfg_t *cfg,
     nadir_fsw_state_t s;
     nadir_wheel_report_t w;
     nadir_fsw_event_t e;
-    if (b == NULL || cfg == NULL || !cfg_ok(cfg) || nadir_auth_init() != 0) {
-        return -1;
+    if (b == NULL || cfg == NULL || !cfg_ok(cfg)) {
+        return -EINVAL;
+    }
+    if (nadir_auth_init() != 0) {
+        return -EIO;
     }
     memset(&s, 0, sizeof s);
     memset(&w, 0, sizeof w);
@@ -400,7 +407,7 @@ int nadir_bridge_init(nadir_bridge_t *b, const nadir_bridge_cfg_t *cfg,
     if (nadir_fsw_state_t_encoded_size(&s) > NADIR_BRIDGE_BUF_LEN
         || nadir_wheel_report_t_encoded_size(&w) > NADIR_BRIDGE_BUF_LEN
         || nadir_fsw_event_t_encoded_size(&e) > NADIR_BRIDGE_BUF_LEN) {
-        return -1;
+        return -E2BIG;
     }
     memset(b, 0, sizeof *b);
     b->cfg = *cfg;
@@ -412,7 +419,7 @@ int nadir_bridge_init(nadir_bridge_t *b, const nadir_bridge_cfg_t *cfg,
         b->lcm = lcm_create(cfg->url);
         b->own_lcm = 1;
         if (b->lcm == NULL) {
-            return -1;
+            return -EIO;
         }
     }
     b->sub = lcm_subscribe(b->lcm, b->cfg.chan_cmd, on_cmd, b);
@@ -421,7 +428,7 @@ int nadir_bridge_init(nadir_bridge_t *b, const nadir_bridge_cfg_t *cfg,
             lcm_destroy(b->lcm);
         }
         b->lcm = NULL;
-        return -1;
+        return -EIO;
     }
     /* liblcm drops what exceeds a subscription's queue (30 by default)
      * without telling anyone: make room for a burst, so that every
@@ -443,15 +450,18 @@ int nadir_bridge_open_log(nadir_bridge_t *b, const char *path)
 {
     char url[4200];
     int n;
-    if (b == NULL || path == NULL || path[0] == '\0' || b->log != NULL) {
-        return -1;
+    if (b == NULL || path == NULL || path[0] == '\0') {
+        return -EINVAL;
+    }
+    if (b->log != NULL) {
+        return -EBUSY;
     }
     n = snprintf(url, sizeof url, "file://%s?mode=w", path);
     if (n < 0 || (size_t)n >= sizeof url) {
-        return -1;
+        return -ENAMETOOLONG;
     }
     b->log = lcm_create(url);
-    return b->log == NULL ? -1 : 0;
+    return b->log == NULL ? -EIO : 0;
 }
 
 void nadir_bridge_close(nadir_bridge_t *b)
@@ -487,7 +497,7 @@ int nadir_bridge_poll(nadir_bridge_t *b, int timeout_ms)
     int n = 0, rc, i;
     rc = lcm_handle_timeout(b->lcm, timeout_ms < 0 ? 0 : timeout_ms);
     if (rc < 0) {
-        return -1;
+        return -EIO;
     }
     if (rc == 0) {
         return 0;
@@ -496,7 +506,7 @@ int nadir_bridge_poll(nadir_bridge_t *b, int timeout_ms)
     for (i = 1; i < NADIR_BRIDGE_MAX_PER_POLL; i++) {
         rc = lcm_handle_timeout(b->lcm, 0);
         if (rc < 0) {
-            return -1;
+            return -EIO;
         }
         if (rc == 0) {
             break;
@@ -569,7 +579,7 @@ int nadir_bridge_publish_state(nadir_bridge_t *b, const nadir_state_t *s,
     const nadir_att_t *ai = &s->att[NADIR_FRAME_ICRF];
     size_t i;
     if (n_wheels > NADIR_MAX_WHEELS) {
-        return -1;
+        return -E2BIG;
     }
     memset(&m, 0, sizeof m);
     m.utime = nadir_lcm_utime_now();
@@ -622,8 +632,11 @@ int nadir_bridge_publish_status(nadir_bridge_t *b,
 {
     nadir_wheel_report_t m;
     size_t i;
-    if (n > NADIR_MAX_WHEELS || (n > 0 && st == NULL)) {
-        return -1;
+    if (n > NADIR_MAX_WHEELS) {
+        return -E2BIG;
+    }
+    if (n > 0 && st == NULL) {
+        return -EINVAL;
     }
     memset(&m, 0, sizeof m);
     m.utime = nadir_lcm_utime_now();

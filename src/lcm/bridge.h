@@ -25,10 +25,15 @@
  *
  * One thread: call every function from the thread that owns the bridge
  * (liblcm handlers run inside nadir_bridge_poll).
+ *
+ * Errors: a function that can fail returns 0 (or the count it states) or a
+ * negative errno value (src/adapter/adapter_errno.h, docs/conventions.md
+ * "Errors").
  */
 #ifndef NADIR_LCM_BRIDGE_H
 #define NADIR_LCM_BRIDGE_H
 
+#include <errno.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -229,14 +234,17 @@ void nadir_bridge_cfg_default(nadir_bridge_cfg_t *cfg);
  * (an IDLE command is sent through wif).  A configuration with no key
  * and not insecure is refused; with insecure, a KIND_INSECURE event is
  * published and every state and event says so.
- * Returns 0, or -1 (bad configuration, lcm_create or subscription failed:
- * nothing left open).
+ * Returns 0; -EINVAL (NULL, a bad configuration, no key and not
+ * insecure); -E2BIG (a message type larger than NADIR_BRIDGE_BUF_LEN);
+ * -EIO (libsodium, lcm_create or the subscription failed).  Nothing is
+ * left open on a refusal.
  */
 int nadir_bridge_init(nadir_bridge_t *b, const nadir_bridge_cfg_t *cfg,
                       lcm_t *lcm, nadir_wheel_if_t wif);
 
 /** Also write every message published and received into an LCM log
- *  (file:// provider, mode w).  Returns 0 or -1. */
+ *  (file:// provider, mode w).  Returns 0; -EINVAL (NULL or empty path);
+ *  -EBUSY (a log is open); -ENAMETOOLONG; -EIO (lcm_create failed). */
 int nadir_bridge_open_log(nadir_bridge_t *b, const char *path);
 
 /** Close the log, unsubscribe, destroy an owned lcm. */
@@ -248,7 +256,7 @@ void nadir_bridge_set_time(nadir_bridge_t *b, uint64_t now_ns, int64_t t_tt_ns);
 /**
  * Handle what arrived: waits up to timeout_ms (0: do not wait) for the
  * first message, then handles every message already queued (at most
- * NADIR_BRIDGE_MAX_PER_POLL).  Returns the number handled, or -1 when
+ * NADIR_BRIDGE_MAX_PER_POLL).  Returns the number handled, or -EIO when
  * liblcm reports an error.
  */
 int nadir_bridge_poll(nadir_bridge_t *b, int timeout_ms);
@@ -263,15 +271,18 @@ int nadir_bridge_tick(nadir_bridge_t *b);
  *  rising edge of each flag) and its CPU time, s. */
 void nadir_bridge_note_step(nadir_bridge_t *b, uint32_t flags, double cpu_s);
 
-/** Publish a state.  Returns 0 or -1. */
+/** Publish a state.  Returns 0; -E2BIG (n_wheels above NADIR_MAX_WHEELS,
+ *  nothing sent); -EINVAL (it did not encode); -EIO (liblcm refused it). */
 int nadir_bridge_publish_state(nadir_bridge_t *b, const nadir_state_t *s,
                                size_t n_wheels, const nadir_state_extra_t *x);
 
-/** Publish the wheels' status.  Returns 0 or -1. */
+/** Publish the wheels' status.  Returns 0; -E2BIG (n above
+ *  NADIR_MAX_WHEELS); -EINVAL (st NULL with n > 0); -EIO (liblcm). */
 int nadir_bridge_publish_status(nadir_bridge_t *b,
                                 const nadir_wheel_status_t st[], size_t n);
 
-/** Publish an event of the given kind with the counters.  Returns 0/-1. */
+/** Publish an event of the given kind with the counters.  Returns 0,
+ *  -EINVAL or -EIO as nadir_bridge_publish_state. */
 int nadir_bridge_event(nadir_bridge_t *b, int kind, int reason, int64_t seq,
                        int wheel, double value, int32_t flags);
 
@@ -282,7 +293,7 @@ double nadir_bridge_latency_pct(const nadir_bridge_t *b, double pct);
  * Datagrams the kernel dropped on this process's UDP sockets (the drops
  * column of /proc/self/net/udp and udp6 for the socket inodes among
  * /proc/self/fd), summed; bounded reads.  Returns the count, or -1 when
- * it cannot tell.
+ * it cannot tell (a value, published as such, not an error code).
  */
 int64_t nadir_lcm_os_drops(void);
 

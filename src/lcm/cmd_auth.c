@@ -21,7 +21,7 @@ int nadir_auth_init(void)
     /* the library's sizes are those of the message (checked where the
      * library is, not where it was built against) */
     if (crypto_auth_keybytes() != NADIR_KEY_LEN || crypto_auth_bytes() != NADIR_MAC_LEN) {
-        return -1;
+        return -ENOTSUP;
     }
     return sodium_init() < 0 ? -1 : 0;
 }
@@ -72,12 +72,15 @@ int nadir_lcm_cmd_sign(nadir_wheel_command_t *m, int32_t key_id,
                        const unsigned char key[NADIR_KEY_LEN])
 {
     unsigned char c[NADIR_CMD_CANON_LEN];
-    if (m == NULL || key == NULL || key_id < 1 || key_id > NADIR_KEY_ID_MAX) {
-        return -1;
+    if (m == NULL || key == NULL) {
+        return -EINVAL;
+    }
+    if (key_id < 1 || key_id > NADIR_KEY_ID_MAX) {
+        return -ERANGE;
     }
     m->key_id = key_id;
     nadir_lcm_cmd_canon(m, c);
-    return crypto_auth(m->mac, c, sizeof c, key) == 0 ? 0 : -1;
+    return crypto_auth(m->mac, c, sizeof c, key) == 0 ? 0 : -EIO;
 }
 
 int nadir_lcm_cmd_verify(const nadir_wheel_command_t *m,
@@ -85,7 +88,7 @@ int nadir_lcm_cmd_verify(const nadir_wheel_command_t *m,
 {
     unsigned char c[NADIR_CMD_CANON_LEN];
     nadir_lcm_cmd_canon(m, c);
-    return crypto_auth_verify(m->mac, c, sizeof c, key) == 0 ? 0 : -1;
+    return crypto_auth_verify(m->mac, c, sizeof c, key) == 0 ? 0 : -EBADMSG;
 }
 
 const unsigned char *nadir_keyring_find(const nadir_keyring_t *kr, int32_t id)
@@ -106,20 +109,25 @@ int nadir_keyring_add(nadir_keyring_t *kr, int32_t id,
                       const unsigned char key[NADIR_KEY_LEN], const char **why)
 {
     const char *w = NULL;
+    int rc = 0;
     if (kr->n >= NADIR_KEYRING_MAX) {
         w = "too many keys (at most 4)";
+        rc = -E2BIG;
     } else if (id < 1 || id > NADIR_KEY_ID_MAX) {
         w = "key id not in 1..65535";
+        rc = -ERANGE;
     } else if (nadir_keyring_find(kr, id) != NULL) {
         w = "key id given twice";
+        rc = -EEXIST;
     } else if (sodium_is_zero(key, NADIR_KEY_LEN)) {
         w = "the key is all zeros";
+        rc = -EINVAL;
     }
     if (w != NULL) {
         if (why != NULL) {
             *why = w;
         }
-        return -1;
+        return rc;
     }
     kr->id[kr->n] = id;
     memcpy(kr->key[kr->n], key, NADIR_KEY_LEN);
@@ -134,27 +142,31 @@ int nadir_keyring_add_file(nadir_keyring_t *kr, int32_t id, const char *path,
     struct stat st;
     const char *w = NULL, *end = NULL;
     size_t bin_len = 0, len = 0;
-    int fd, rc = -1;
+    int fd, rc = -EINVAL;
     ssize_t r;
 
     if (nadir_auth_init() != 0) {
         snprintf(why, why_len, "%s: libsodium failed to start", path);
-        return -1;
+        return -EIO;
     }
     fd = open(path, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
     if (fd < 0) {
+        int e = errno;
         snprintf(why, why_len, "%s: cannot open: %s", path,
-                 errno == ELOOP ? "a symbolic link (refused)" : strerror(errno));
-        return -1;
+                 e == ELOOP ? "a symbolic link (refused)" : strerror(e));
+        return -e;
     }
     if (fstat(fd, &st) != 0) {
         w = "cannot stat";
+        rc = -EIO;
     } else if (!S_ISREG(st.st_mode)) {
         w = "not a regular file";
     } else if (st.st_uid != geteuid()) {
         w = "not owned by the user running this program";
+        rc = -EPERM;
     } else if ((st.st_mode & 077) != 0) {
         w = "readable or writable by group or others (chmod 600 it)";
+        rc = -EPERM;
     } else if (st.st_size != KEY_HEX_LEN && st.st_size != KEY_HEX_LEN + 1) {
         w = "not 64 hexadecimal characters (and at most one newline)";
     }
@@ -175,8 +187,8 @@ int nadir_keyring_add_file(nadir_keyring_t *kr, int32_t id, const char *path,
                               &bin_len, &end) != 0
             || bin_len != NADIR_KEY_LEN || end != (const char *)text + KEY_HEX_LEN) {
             w = "not 64 hexadecimal characters (and at most one newline)";
-        } else if (nadir_keyring_add(kr, id, key, &w) == 0) {
-            rc = 0;
+        } else {
+            rc = nadir_keyring_add(kr, id, key, &w);
         }
     }
     close(fd);
@@ -207,12 +219,12 @@ int nadir_keyring_add_arg(nadir_keyring_t *kr, const char *arg, char *why,
         if (id < 1 || id > NADIR_KEY_ID_MAX) {
             snprintf(why, why_len, "--key-file: key id %ld not in 1..%d", id,
                      NADIR_KEY_ID_MAX);
-            return -1;
+            return -ERANGE;
         }
     }
     if (path[0] == '\0') {
         snprintf(why, why_len, "--key-file: empty path");
-        return -1;
+        return -EINVAL;
     }
     return nadir_keyring_add_file(kr, (int32_t)id, path, why, why_len);
 }
@@ -231,12 +243,11 @@ int nadir_key_file_create(const char *path)
     size_t len, off = 0;
     int fd, rc = 0, e = 0;
     if (nadir_auth_init() != 0) {
-        errno = EIO;
-        return -1;
+        return -EIO;
     }
     fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
     if (fd < 0) {
-        return -1;
+        return -errno;
     }
     do {
         randombytes_buf(key, sizeof key);
@@ -268,7 +279,7 @@ int nadir_key_file_create(const char *path)
     sodium_memzero(hex, sizeof hex);
     if (rc != 0) {
         (void)unlink(path);
-        errno = e;
+        return -e;
     }
-    return rc;
+    return 0;
 }

@@ -50,7 +50,8 @@ typedef struct {
     unsigned char key[NADIR_KEYRING_MAX][NADIR_KEY_LEN];
 } nadir_keyring_t;
 
-/** libsodium's start-up (idempotent).  Returns 0 or -1. */
+/** libsodium's start-up (idempotent).  Returns 0; -EIO (sodium_init
+ *  failed); -ENOTSUP (the library's key or MAC size is not the message's). */
 int nadir_auth_init(void);
 
 /** The canonical encoding of m (every field but mac) into out. */
@@ -58,34 +59,40 @@ void nadir_lcm_cmd_canon(const nadir_wheel_command_t *m,
                          unsigned char out[NADIR_CMD_CANON_LEN]);
 
 /** Set m->key_id = key_id and m->mac to the MAC of m with key.
- *  Returns 0 or -1 (key_id out of 1..NADIR_KEY_ID_MAX, libsodium). */
+ *  Returns 0; -EINVAL (NULL); -ERANGE (key_id out of 1..NADIR_KEY_ID_MAX,
+ *  m unchanged); -EIO (libsodium). */
 int nadir_lcm_cmd_sign(nadir_wheel_command_t *m, int32_t key_id,
                        const unsigned char key[NADIR_KEY_LEN]);
 
-/** Verify m->mac with key (constant time).  Returns 0 when it verifies. */
+/** Verify m->mac with key (constant time).  Returns 0 when it verifies,
+ *  else -EBADMSG. */
 int nadir_lcm_cmd_verify(const nadir_wheel_command_t *m,
                          const unsigned char key[NADIR_KEY_LEN]);
 
 /** The key of id, or NULL. */
 const unsigned char *nadir_keyring_find(const nadir_keyring_t *kr, int32_t id);
 
-/** Add a key by value.  Returns 0, or -1 with why (may be NULL) set to a
- *  static reason: ring full, id out of range or taken, key all zeros. */
+/** Add a key by value.  Returns 0, or with why (may be NULL) set to a
+ *  static reason: -E2BIG ring full, -ERANGE id out of range, -EEXIST id
+ *  taken, -EINVAL key all zeros (the ring unchanged). */
 int nadir_keyring_add(nadir_keyring_t *kr, int32_t id,
                       const unsigned char key[NADIR_KEY_LEN], const char **why);
 
 /**
  * Read a key file (format above) into the ring under id.  Returns 0, or
- * -1 with a message of at most why_len bytes in why: the path and the
- * reason (cannot open: strerror; not a regular file; not owned by you;
- * readable by others; wrong size or not hexadecimal), never key bytes.
+ * with a message of at most why_len bytes in why (the path and the
+ * reason, never key bytes): the negated errno of open(2) (-ELOOP a
+ * symbolic link); -EINVAL not a regular file, wrong size or not
+ * hexadecimal; -EPERM not owned by you or readable by others; -EIO
+ * libsodium or fstat; what nadir_keyring_add returns.
  */
 int nadir_keyring_add_file(nadir_keyring_t *kr, int32_t id, const char *path,
                            char *why, size_t why_len);
 
 /**
  * Parse a --key-file argument "[ID:]PATH" (ID decimal 1..NADIR_KEY_ID_MAX,
- * default 1) and add that file.  Returns 0 or -1 (message in why).
+ * default 1) and add that file.  Returns 0, -ERANGE (the id), -EINVAL
+ * (an empty path) or what nadir_keyring_add_file returns (message in why).
  */
 int nadir_keyring_add_arg(nadir_keyring_t *kr, const char *arg, char *why,
                           size_t why_len);
@@ -95,7 +102,8 @@ void nadir_keyring_wipe(nadir_keyring_t *kr);
 
 /** Write a fresh random key (randombytes_buf) to path as a key file:
  *  created exclusively (O_EXCL, no symlink followed), mode 0600.  Returns
- *  0 or -1 (errno set). */
+ *  0, -EIO (libsodium) or the negated errno of the failed call (-EEXIST:
+ *  the path exists; nothing is left behind). */
 int nadir_key_file_create(const char *path);
 
 #endif /* NADIR_LCM_CMD_AUTH_H */

@@ -3,6 +3,8 @@
  */
 #include "lcmopt.h"
 
+#include <errno.h>
+
 #include <string.h>
 
 int nadir_lcm_opt(int argc, char **argv, int *i, nadir_bridge_cfg_t *cfg, FILE *err)
@@ -25,13 +27,15 @@ int nadir_lcm_opt(int argc, char **argv, int *i, nadir_bridge_cfg_t *cfg, FILE *
     }
     if (strcmp(a, "--key-file") == 0) {
         char why[512];
+        int rc;
         if (*i + 1 >= argc) {
             fprintf(err, "%s needs a value\n", a);
-            return -1;
+            return -EINVAL;
         }
-        if (nadir_keyring_add_arg(&cfg->keys, argv[*i + 1], why, sizeof why) != 0) {
+        rc = nadir_keyring_add_arg(&cfg->keys, argv[*i + 1], why, sizeof why);
+        if (rc != 0) {
             fprintf(err, "key refused: %s\n", why);
-            return -1;
+            return rc;
         }
         *i += 2;
         return 1;
@@ -46,7 +50,7 @@ int nadir_lcm_opt(int argc, char **argv, int *i, nadir_bridge_cfg_t *cfg, FILE *
     }
     if (*i + 1 >= argc) {
         fprintf(err, "%s needs a value\n", a);
-        return -1;
+        return -EINVAL;
     }
     v = argv[*i + 1];
     if (k == 0) {
@@ -56,7 +60,7 @@ int nadir_lcm_opt(int argc, char **argv, int *i, nadir_bridge_cfg_t *cfg, FILE *
         if (n == 0 || n >= NADIR_BRIDGE_CHAN_LEN) {
             fprintf(err, "%s: channel name must have 1 to %d characters\n", a,
                     NADIR_BRIDGE_CHAN_LEN - 1);
-            return -1;
+            return -EINVAL;
         }
         memcpy(dst[k], v, n + 1);
     }

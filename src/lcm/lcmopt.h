@@ -30,8 +30,9 @@
 /**
  * If argv[*i] is one of the options above, take it (and its value) into
  * cfg, advance *i past it and return 1; return 0 when it is another
- * argument; -1 (message on err, never key bytes) when its value is
- * missing, too long, or a key file is refused.
+ * argument; a negative errno value (message on err, never key bytes):
+ * -EINVAL when its value is missing or a channel name empty or too long,
+ * what nadir_keyring_add_arg returns when a key file is refused.
  */
 int nadir_lcm_opt(int argc, char **argv, int *i, nadir_bridge_cfg_t *cfg, FILE *err);
 

@@ -1251,7 +1251,7 @@ int scn_parse(FILE *in, const char *name, scn_t *s, FILE *err)
     double wheel_torque[NADIR_MAX_WHEELS];
     size_t n_wheel_torque = 0, len = 0;
     long ln = 0;
-    int rc = -1, got;
+    int rc = -EINVAL, got;
 
     memset(s, 0, sizeof *s);
     nadir_prop_cfg_default(&s->cfg);
