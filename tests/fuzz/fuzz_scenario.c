@@ -10,6 +10,7 @@
  * skipped (the fuzzer reads no file outside tests/fuzz/data, whose
  * small.gfc relative names resolve to).
  */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -63,7 +64,7 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size)
     }
     rc = scn_parse(in, FUZZ_DATA_DIR "/fuzz.scn", &s, devnull);
     fclose(in);
-    if (rc != 0 && rc != -1) {
+    if (rc != 0 && rc != -EINVAL) {   /* scn_parse: -EINVAL for any refusal */
         abort();
     }
     if (rc == 0) {
