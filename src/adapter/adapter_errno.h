@@ -1,7 +1,7 @@
 /*
  * adapter_errno.h - the error convention of every adapter (the scenario
- * parser, the CLI, the wheel bus, the LCM bridge, the flight module and
- * the simulators), and its one boundary with the core.
+ * parser, the CLI, the wheel bus, the LCM bridge, the flight module), and
+ * its one boundary with the core.
  *
  * The core returns nadir_status_t (nadir/status.h).  An adapter function
  * that can fail returns int: 0 on success (or the non-negative value its
