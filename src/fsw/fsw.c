@@ -438,10 +438,12 @@ int fsw_iterate(fsw_t *f, FILE *err)
                     f->lockstep_misses++;
                     break;
                 }
-                rc = nadir_bridge_poll(&f->bridge, (int)ceil(left * 1e3));
-                if (rc < 0) {
+                /* (its own variable: rc holds the wheels' answer for the
+                 * plant below) */
+                int rp = nadir_bridge_poll(&f->bridge, (int)ceil(left * 1e3));
+                if (rp < 0) {
                     fprintf(err, "nadir-fsw: LCM receive failed\n");
-                    return rc;
+                    return rp;
                 }
             }
             /* the answer may have changed the wheels' setpoints */
