@@ -3,6 +3,7 @@
  * environment and frames the flight module publishes, the example
  * controller's law, and a short closed loop in one process over memq://.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,6 +14,7 @@
 #include "ctrl.h"
 #include "env_sil.h"
 #include "fsw.h"
+#include "host_clock.h"
 #include "harness.h"
 #include "nadir/geo.h"
 #include "silcfg.h"
@@ -101,22 +103,22 @@ static void test_cfg(void)
     CHECK_NEAR(nadir_vec3_norm(wb), sqrt(NADIR_GM_EARTH_M3_S2 / pow(6878137.0, 3)), 1e-9);
 
     /* errors name the line; nothing half-loaded is used */
-    CHECK_EQ_INT(load_variant("sil_bogus = 1\n", NULL), -1);
-    CHECK_EQ_INT(load_variant("sil_state_hz = 2\n", NULL), -1);            /* twice */
-    CHECK_EQ_INT(load_variant("sil_ap = 500\n", "sil_ap"), -1);             /* range */
-    CHECK_EQ_INT(load_variant("sil_ap = x\n", "sil_ap"), -1);
-    CHECK_EQ_INT(load_variant("sil_ap = 1 2\n", "sil_ap"), -1);
-    CHECK_EQ_INT(load_variant("sil_ap\n", "sil_ap"), -1);
-    CHECK_EQ_INT(load_variant("sil_ctrl_bias_rad_s = 1 2 3\n", "sil_ctrl_bias"), -1);
-    CHECK_EQ_INT(load_variant("sil_init_lvlh_axis = 0 0 0\n", "sil_init_lvlh_axis"), -1);
-    CHECK_EQ_INT(load_variant("sil_ctrl_friction_ff = 0.5\n", "sil_ctrl_friction_ff"), -1);
-    CHECK_EQ_INT(load_variant("sil_ctrl_cmd_timeout_s = 20\n", "sil_ctrl_cmd_timeout_s"), -1);
-    CHECK_EQ_INT(load_variant("bogus_key = 1\n", NULL), -1);                /* scn's check */
+    CHECK_EQ_INT(load_variant("sil_bogus = 1\n", NULL), -EINVAL);
+    CHECK_EQ_INT(load_variant("sil_state_hz = 2\n", NULL), -EINVAL);            /* twice */
+    CHECK_EQ_INT(load_variant("sil_ap = 500\n", "sil_ap"), -ERANGE);             /* range */
+    CHECK_EQ_INT(load_variant("sil_ap = x\n", "sil_ap"), -EINVAL);
+    CHECK_EQ_INT(load_variant("sil_ap = 1 2\n", "sil_ap"), -EINVAL);
+    CHECK_EQ_INT(load_variant("sil_ap\n", "sil_ap"), -EINVAL);
+    CHECK_EQ_INT(load_variant("sil_ctrl_bias_rad_s = 1 2 3\n", "sil_ctrl_bias"), -EINVAL);
+    CHECK_EQ_INT(load_variant("sil_init_lvlh_axis = 0 0 0\n", "sil_init_lvlh_axis"), -EINVAL);
+    CHECK_EQ_INT(load_variant("sil_ctrl_friction_ff = 0.5\n", "sil_ctrl_friction_ff"), -EINVAL);
+    CHECK_EQ_INT(load_variant("sil_ctrl_cmd_timeout_s = 20\n", "sil_ctrl_cmd_timeout_s"), -EINVAL);
+    CHECK_EQ_INT(load_variant("bogus_key = 1\n", NULL), -EINVAL);                /* scn's check */
     CHECK_EQ_INT(load_variant("sil_ap = 4\n", "sil_ap"), 0);
     CHECK_NEAR(g_cfg.indices.ap, 4.0, 0.0);
     {
         FILE *null = fopen("/dev/null", "w");
-        CHECK_EQ_INT(sil_cfg_load("/nonexistent/x.scn", &g_cfg, null), -1);
+        CHECK_EQ_INT(sil_cfg_load("/nonexistent/x.scn", &g_cfg, null), -ENOENT);
         if (null != NULL) {
             fclose(null);
         }
@@ -163,22 +165,22 @@ static void test_cfg_hostile(void)
     FILE *null = fopen("/dev/null", "w");
     int n = 0;
     for (i = 0; i < sizeof sources / sizeof sources[0]; i++, n++) {
-        CHECK_EQ_INT(sil_cfg_load(sources[i], &g_cfg, null != NULL ? null : stderr), -1);
+        CHECK_EQ_INT(sil_cfg_load(sources[i], &g_cfg, null != NULL ? null : stderr), -EINVAL);
     }
     if (null != NULL) {
         fclose(null);
     }
     /* a NUL at the start of a line that would change the mass, in a sil_
      * line, at the very end, and a long NUL prefix before a valid line */
-    CHECK_EQ_INT(load_bytes("\0mass_kg = -5\n", 14, "", 0), -1);
-    CHECK_EQ_INT(load_bytes("", 0, "sil_ap = 4\0\n", 12), -1);
-    CHECK_EQ_INT(load_bytes("", 0, "\0", 1), -1);
+    CHECK_EQ_INT(load_bytes("\0mass_kg = -5\n", 14, "", 0), -EINVAL);
+    CHECK_EQ_INT(load_bytes("", 0, "sil_ap = 4\0\n", 12), -EINVAL);
+    CHECK_EQ_INT(load_bytes("", 0, "\0", 1), -EINVAL);
     memset(big, 0, sizeof big);
-    CHECK_EQ_INT(load_bytes(big, sizeof big, "", 0), -1);
+    CHECK_EQ_INT(load_bytes(big, sizeof big, "", 0), -EINVAL);
     n += 4;
     /* a line one byte over the limit, and one at the limit */
     memset(big, '#', sizeof big);
-    CHECK_EQ_INT(load_bytes(big, SCN_MAX_LINE + 1, "", 0), -1);
+    CHECK_EQ_INT(load_bytes(big, SCN_MAX_LINE + 1, "", 0), -E2BIG);
     big[SCN_MAX_LINE] = '\n';
     CHECK_EQ_INT(load_bytes(big, SCN_MAX_LINE + 1, "", 0), 0);
     n += 2;
@@ -198,6 +200,7 @@ static void test_env(void)
     CHECK_EQ_INT(sil_cfg_load(SCN, &g_cfg, stderr), 0);
     CHECK_EQ_INT(nadir_prop_init(&p, &g_cfg.scn.sc, &g_cfg.scn.cfg), NADIR_OK);
     CHECK_EQ_INT(sil_cfg_initial_state(&g_cfg, &p, &s, stderr), 0);
+    memset(&ec, 0, sizeof ec);
     ec.indices = g_cfg.indices;
     ec.atmos_n = g_cfg.atmos_n;
     CHECK_EQ_INT(fsw_env_compute(&ec, &s, &env, &model), 0);
@@ -211,10 +214,10 @@ static void test_env(void)
     vrel = nadir_vec3_norm(env.v_rel_icrf_m_s);
     CHECK(vrel > 7612.6 - 500.0 && vrel < 7612.6 + 500.0);
     CHECK(fabs(vrel - 7612.6) > 1.0);
-    CHECK_EQ_INT(fsw_env_compute(NULL, &s, &env, &model), -1);
+    CHECK_EQ_INT(fsw_env_compute(NULL, &s, &env, &model), -EINVAL);
     CHECK_EQ_INT(fsw_env_compute(&ec, &s, &env, NULL), 0);
     ec.atmos_n = 10.0;     /* out of the model's range */
-    CHECK_EQ_INT(fsw_env_compute(&ec, &s, &env, &model), -1);
+    CHECK_EQ_INT(fsw_env_compute(&ec, &s, &env, &model), -ERANGE);
     CHECK(strcmp(model, "atmosphere") == 0);
 
     /* frames: GEOC keeps |r|, geodetic height ~500 km, torques non-zero */
@@ -228,6 +231,78 @@ static void test_env(void)
     CHECK(nadir_vec3_norm(tel.torque_gg_body_N_m) > 0.0);
     CHECK(nadir_vec3_norm(tel.torque_aero_body_N_m) > 0.0);
     CHECK_NEAR(tel.mjd_utc, 60676.0, 1e-9);
+}
+
+/* The telemetry's environment (fsw_env_compute, configured as fsw_init
+ * does from the propagator's cfg) against the core's own, which drives the
+ * dynamics: the aero + radiation angular acceleration of one step from the
+ * same state, with either, every 97th step of one orbit; and with the
+ * environment held for sil_env_period_s as the telemetry holds it.  The
+ * figures are those env_sil.h states. */
+static nadir_prop_t g_ep, g_ep_grav;
+static nadir_state_t g_ea, g_e1, g_e2, g_e0;
+static void test_env_vs_core(void)
+{
+    fsw_env_cfg_t ec;
+    nadir_env_t env, held;
+    const char *model = "";
+    double worst = 0.0, worst_held = 0.0, ref = 0.0, d1[3], d2[3], dd[3];
+    long k, n_orbit;
+    int i, fails = 0;
+
+    CHECK_EQ_INT(sil_cfg_load(SCN, &g_cfg, stderr), 0);
+    CHECK_EQ_INT(nadir_prop_init(&g_ep, &g_cfg.scn.sc, &g_cfg.scn.cfg), NADIR_OK);
+    g_ep_grav = g_ep;
+    g_ep_grav.cfg.torques &= ~(NADIR_TORQUE_AERO | NADIR_TORQUE_SRP);
+    CHECK((g_ep.cfg.torques & (NADIR_TORQUE_AERO | NADIR_TORQUE_SRP)) != 0);
+    CHECK_EQ_INT(sil_cfg_initial_state(&g_cfg, &g_ep, &g_ea, stderr), 0);
+    CHECK_EQ_INT(nadir_prop_start(&g_ep, &g_ea, g_cfg.scn.step_s), NADIR_OK);
+    memset(&ec, 0, sizeof ec);
+    ec.indices = g_ep.cfg.atmos;
+    ec.atmos_n = g_ep.cfg.hp_exponent;
+    ec.eop = g_ep.cfg.eop;
+    CHECK_NEAR(ec.atmos_n, g_cfg.atmos_n, 0.0);   /* one exponent for the run */
+    nadir_env_default(&held);
+    n_orbit = (long)(5677.0 / g_cfg.scn.step_s);
+    for (k = 0; k < n_orbit && fails == 0; k++) {
+        if (k % 10 == 0 && fsw_env_compute(&ec, &g_ea, &held, &model) != 0) {
+            fails++;
+        }
+        if (k % 97 == 0) {
+            if (fsw_env_compute(&ec, &g_ea, &env, &model) != 0) {
+                fails++;
+                break;
+            }
+            g_e1 = g_ea; g_e2 = g_ea; g_e0 = g_ea;
+            fails += nadir_prop_step(&g_ep, &g_e1, &env, NULL, g_cfg.scn.step_s) < 0;
+            fails += nadir_prop_step(&g_ep, &g_e2, NULL, NULL, g_cfg.scn.step_s) < 0;
+            fails += nadir_prop_step(&g_ep_grav, &g_e0, NULL, NULL, g_cfg.scn.step_s) < 0;
+            for (i = 0; i < 3; i++) {
+                d1[i] = g_e1.att[NADIR_FRAME_ICRF].wdot_rad_s2[i] - g_e0.att[NADIR_FRAME_ICRF].wdot_rad_s2[i];
+                d2[i] = g_e2.att[NADIR_FRAME_ICRF].wdot_rad_s2[i] - g_e0.att[NADIR_FRAME_ICRF].wdot_rad_s2[i];
+                dd[i] = d1[i] - d2[i];
+            }
+            if (nadir_vec3_norm(dd) > worst) {
+                worst = nadir_vec3_norm(dd);
+                ref = nadir_vec3_norm(d2);
+            }
+            g_e1 = g_ea;
+            fails += nadir_prop_step(&g_ep, &g_e1, &held, NULL, g_cfg.scn.step_s) < 0;
+            for (i = 0; i < 3; i++) {
+                dd[i] = g_e1.att[NADIR_FRAME_ICRF].wdot_rad_s2[i] - g_e2.att[NADIR_FRAME_ICRF].wdot_rad_s2[i];
+            }
+            if (nadir_vec3_norm(dd) > worst_held) {
+                worst_held = nadir_vec3_norm(dd);
+            }
+        }
+        fails += nadir_prop_step(&g_ep, &g_ea, NULL, NULL, g_cfg.scn.step_s) < 0;
+    }
+    CHECK_EQ_INT(fails, 0);
+    printf("env vs core over %ld steps: aero+srp angular acceleration differs by %.3e "
+           "rad/s^2 (of %.3e); held 1 s: %.3e\n", k, worst, ref, worst_held);
+    CHECK(ref > 1e-7);                 /* the torques are there to compare */
+    CHECK(worst < 1.2e-10);            /* measured 3.9e-11 */
+    CHECK(worst_held < 5.5e-9);        /* measured 1.8e-9 */
 }
 
 static void test_law(void)
@@ -396,10 +471,15 @@ static void test_loop(void)
     lcm_destroy(l);
     /* a wheel bus that is not there, and a bad URL, fail cleanly */
     o.wheels = "can:nadirnoif0";
-    CHECK_EQ_INT(fsw_init(&f, &g_cfg, &o, &bc, NULL, null != NULL ? null : stderr), -1);
+    {
+        /* no such interface, or (a host without CAN) no such socket family */
+        int rc = fsw_init(&f, &g_cfg, &o, &bc, NULL, null != NULL ? null : stderr);
+        printf("fsw_init on a missing CAN interface: %d (%s)\n", rc, strerror(-rc));
+        CHECK(rc == -ENODEV || rc == -EAFNOSUPPORT);
+    }
     o.wheels = "model";
     bc.url = "bogus://nowhere";
-    CHECK_EQ_INT(fsw_init(&f, &g_cfg, &o, &bc, NULL, null != NULL ? null : stderr), -1);
+    CHECK_EQ_INT(fsw_init(&f, &g_cfg, &o, &bc, NULL, null != NULL ? null : stderr), -EIO);
     if (null != NULL) {
         fclose(null);
     }
@@ -423,7 +503,7 @@ static void test_realtime(void)
     nadir_bridge_cfg_default(&bc);
     bc.insecure = 1;    /* pacing only: no command is sent */
     CHECK_EQ_INT(fsw_init(&f, &g_cfg, &o, &bc, l, stderr), 0);
-    w0 = fsw_mono_s();
+    w0 = nadir_clock_mono_s();
     for (k = 0; k < 100 && rc > 0; k++) {
         rc = fsw_iterate(&f, stderr);
         if (k == 5) {
@@ -432,7 +512,7 @@ static void test_realtime(void)
             nanosleep(&ts, NULL);
         }
     }
-    wall = fsw_mono_s() - w0;
+    wall = nadir_clock_mono_s() - w0;
     CHECK_EQ_INT(rc, 0);
     CHECK_EQ_INT(f.k, 20);
     CHECK(wall > 1.95 && wall < 2.05);
@@ -449,6 +529,7 @@ int main(void)
     test_cfg();
     test_cfg_hostile();
     test_env();
+    test_env_vs_core();
     test_law();
     test_loop();
     test_realtime();

@@ -39,6 +39,7 @@
 #include "cmd_auth.h"
 #include "ctrl.h"
 #include "fsw.h"
+#include "host_clock.h"
 #include "netns.h"
 #include "report.h"
 
@@ -80,6 +81,7 @@ static void on_signal(int sig)
 static int key_make(void)
 {
     struct sigaction sa;
+    int rc;
     /* under $TMPDIR when it names a directory by an absolute path (as
      * mktemp does), else /tmp; mkdtemp makes it 0700 */
     const char *tmp = getenv("TMPDIR");
@@ -103,8 +105,9 @@ static int key_make(void)
     g_key_made = 1;
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
-    if (nadir_key_file_create(g_key_path) != 0) {
-        fprintf(stderr, "nadir-sil: cannot write the run's key: %s\n", strerror(errno));
+    rc = nadir_key_file_create(g_key_path);
+    if (rc != 0) {
+        fprintf(stderr, "nadir-sil: cannot write the run's key: %s\n", strerror(-rc));
         (void)rmdir(g_key_dir);
         g_key_made = 0;
         return -1;
@@ -340,8 +343,8 @@ static int run_processes(const opts_t *o, const char *url, const char *log)
         return -1;
     }
     /* the controller says "ready" once it is subscribed */
-    t0 = fsw_mono_s();
-    while (got < (ssize_t)sizeof line - 1 && fsw_mono_s() - t0 < 10.0) {
+    t0 = nadir_clock_mono_s();
+    while (got < (ssize_t)sizeof line - 1 && nadir_clock_mono_s() - t0 < 10.0) {
         ssize_t r = read(fd, line + got, sizeof line - 1 - (size_t)got);
         if (r <= 0) {
             break;
@@ -462,7 +465,7 @@ int main(int argc, char **argv)
     char log[PATH_MAX + 16];
     struct stat lst;
     int i, rc;
-    double t0 = fsw_mono_s();
+    double t0 = nadir_clock_mono_s();
 
     memset(&o, 0, sizeof o);
     for (i = 1; i < argc; i++) {
@@ -541,10 +544,10 @@ int main(int argc, char **argv)
     if (rc != 0) {
         return 1;
     }
-    fprintf(stderr, "nadir-sil: run done in %.1f s wall; report:\n", fsw_mono_s() - t0);
+    fprintf(stderr, "nadir-sil: run done in %.1f s wall; report:\n", nadir_clock_mono_s() - t0);
     rc = report_make(log, o.dir, g_cfg.settle_band_rad, stdout, stderr);
     fprintf(stdout, "LCM log: %s (replay: lcm-logplayer, or make spy "
             "LCM_URL=file://<absolute path>)\n", log);
-    fprintf(stderr, "nadir-sil: total %.1f s wall\n", fsw_mono_s() - t0);
+    fprintf(stderr, "nadir-sil: total %.1f s wall\n", nadir_clock_mono_s() - t0);
     return rc == 0 ? 0 : 1;
 }

@@ -9,7 +9,8 @@
  * out through one function the caller supplies.  No allocation, no I/O of
  * its own, no globals; every loop is bounded by NADIR_MAX_WHEELS,
  * NADIR_RW_EVENTS or a fault-bit count.  can_wheels.h joins it to
- * SocketCAN.
+ * SocketCAN.  Errors: every function that can fail returns 0 or a negative
+ * errno value (adapter_errno.h), the wheel interface's convention.
  *
  * Per wheel:  UNKNOWN --boot-up--> BOOT --(NMT start)--> PREOP/OP
  *             heartbeat 0x7F -> PREOP (start re-sent every heartbeat
@@ -47,15 +48,12 @@
 #include <stdint.h>
 
 #include "rwbus.h"
-#include "../fsw/wheel_if.h"
+#include "rwbus_link.h"
+#include "wheel_if.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/** Sends one frame; returns 0 or a negative errno value (-ENOBUFS, ...).
- *  Must not block. */
-typedef int (*nadir_can_tx_fn)(void *ctx, const nadir_can_frame_t *f);
 
 /** One wheel's data sheet, for the plausibility checks (defaults: the
  *  wheel of sim/rw_emu, rw_node_cfg_default). */
@@ -102,16 +100,6 @@ typedef struct {
     uint32_t recover_statuses;    /**< plausible statuses to recover (10) */
     uint32_t recover_heartbeats;  /**< operational heartbeats to recover (2) */
 } nadir_rw_master_cfg_t;
-
-/** Bus conditions reported by the transport (nadir_rw_master_bus). */
-#define NADIR_RW_BUS_OFF         0x01u  /**< controller bus-off */
-#define NADIR_RW_BUS_PASSIVE     0x02u  /**< controller error-passive */
-#define NADIR_RW_BUS_WARNING     0x04u  /**< error counters above 96 */
-#define NADIR_RW_BUS_RESTARTED   0x08u  /**< controller restarted after bus-off */
-#define NADIR_RW_BUS_RX_OVERFLOW 0x10u  /**< frames lost in receive queues */
-#define NADIR_RW_BUS_TX_FAIL     0x20u  /**< a frame could not be queued */
-#define NADIR_RW_BUS_NO_ACK      0x40u  /**< nobody acknowledged a frame */
-#define NADIR_RW_BUS_PROTOCOL    0x80u  /**< protocol violation / bus error */
 
 /** Event kinds. */
 #define NADIR_RW_EV_STATE  1u  /**< code = new nadir_wheel_state_t */
@@ -264,21 +252,21 @@ void nadir_rw_master_cfg_default(nadir_rw_master_cfg_t *cfg);
  *          tx      frame sender, tx_ctx its first argument
  *          now_ns  monotonic time
  * Returned: m (every field set)
- * Returns: NADIR_OK; NADIR_EINVAL (NULL m or tx, zero periods or silent
+ * Returns: 0; -EINVAL (NULL m or tx, zero periods or silent
  *          periods, non-finite or non-positive temperature limit, negative
  *          speed limit, a sheet of wheels 1..n with a non-finite value, a
  *          non-positive speed, torque, inertia or current, an empty voltage
  *          or temperature range, negative or non-finite margins, an
  *          accel_margin below 1, a jitter above 1 s, recover_statuses or
- *          recover_heartbeats 0 or above 1000); NADIR_ELIMIT (n = 0 or
+ *          recover_heartbeats 0 or above 1000); -E2BIG (n = 0 or
  *          n > NADIR_MAX_WHEELS).  m is unchanged on any refusal.
  * Notes:   Sends nothing: wheels already operational are adopted from their
  *          heartbeat; wheels that boot later announce themselves.
  */
-nadir_status_t nadir_rw_master_init(nadir_rw_master_t *m,
-                                    const nadir_rw_master_cfg_t *cfg,
-                                    size_t n, nadir_can_tx_fn tx,
-                                    void *tx_ctx, uint64_t now_ns);
+int nadir_rw_master_init(nadir_rw_master_t *m,
+                         const nadir_rw_master_cfg_t *cfg,
+                         size_t n, nadir_can_tx_fn tx,
+                         void *tx_ctx, uint64_t now_ns);
 
 /**
  * Process one received frame (any frame: unknown and malformed ones are

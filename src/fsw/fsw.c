@@ -2,6 +2,8 @@
  * fsw.c - the flight module (fsw.h).
  */
 #include "fsw.h"
+#include "adapter_errno.h"
+#include "host_clock.h"
 
 #include <errno.h>
 #include <math.h>
@@ -12,27 +14,6 @@
 
 #include "nadir_fsw_event_t.h"
 #include "nadir_fsw_state_t.h"
-
-double fsw_thread_cpu_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
-double fsw_process_cpu_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
-double fsw_mono_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
 
 void fsw_opts_default(fsw_opts_t *o)
 {
@@ -64,7 +45,7 @@ static int adopt_bus_speeds(fsw_t *f, FILE *err)
     ready = fsw_wheels_wait_ready(&f->wheels, f->opt.wheels_wait_s, st, n);
     if (ready < 0) {
         fprintf(err, "nadir-fsw: wheels '%s': %s\n", f->opt.wheels, strerror(-ready));
-        return -1;
+        return ready;
     }
     for (i = 0; i < n; i++) {
         int up = st[i].state == NADIR_WHEEL_STATE_OP && st[i].t_status_ns != 0;
@@ -86,7 +67,7 @@ static int adopt_bus_speeds(fsw_t *f, FILE *err)
     if (rs != NADIR_OK) {
         fprintf(err, "nadir-fsw: initial state with the bus speeds rejected (%s)\n",
                 nadir_status_str(rs));
-        return -1;
+        return nadir_adapter_errno(rs);
     }
     return 0;
 }
@@ -174,7 +155,7 @@ int fsw_init(fsw_t *f, const sil_cfg_t *cfg, const fsw_opts_t *o,
     if (rc != 0) {
         fprintf(err, "nadir-fsw: wheels '%s': %s\n", o->wheels,
                 rc == -ENOTSUP ? "backend not built into this program" : strerror(-rc));
-        return -1;
+        return rc;
     }
     if (fsw_wheels_realtime(&f->wheels) && !f->opt.realtime) {
         /* the wheels on a bus run on the wall clock, so must the plant */
@@ -196,11 +177,12 @@ int fsw_init(fsw_t *f, const sil_cfg_t *cfg, const fsw_opts_t *o,
     if (st != NADIR_OK) {
         fprintf(err, "nadir-fsw: spacecraft rejected (%s)\n", nadir_status_str(st));
         fsw_wheels_close(&f->wheels);
-        return -1;
+        return nadir_adapter_errno(st);
     }
-    if (sil_cfg_initial_state(cfg, &f->prop, &f->s, err) != 0) {
+    rc = sil_cfg_initial_state(cfg, &f->prop, &f->s, err);
+    if (rc != 0) {
         fsw_wheels_close(&f->wheels);
-        return -1;
+        return rc;
     }
     f->dt_s = cfg->scn.step_s;
     dur = o->duration_s > 0.0 ? o->duration_s : cfg->scn.duration_s;
@@ -209,25 +191,27 @@ int fsw_init(fsw_t *f, const sil_cfg_t *cfg, const fsw_opts_t *o,
         fprintf(err, "nadir-fsw: duration %g s is shorter than one step (%g s)\n", dur,
                 f->dt_s);
         fsw_wheels_close(&f->wheels);
-        return -1;
+        return -ERANGE;
     }
     /* the integrator's start-up before the loop, not in its first period */
     st = nadir_prop_start(&f->prop, &f->s, f->dt_s);
     if (st != NADIR_OK) {
         fprintf(err, "nadir-fsw: initial state rejected (%s)\n", nadir_status_str(st));
         fsw_wheels_close(&f->wheels);
-        return -1;
+        return nadir_adapter_errno(st);
     }
     f->every_state = every(o->state_hz > 0.0 ? o->state_hz : cfg->state_hz, f->dt_s);
     f->every_status = every(cfg->status_hz, f->dt_s);
     f->every_health = every(cfg->health_hz, f->dt_s);
     f->every_env = every(1.0 / cfg->env_period_s, f->dt_s);
-    f->env_cfg.indices = cfg->indices;
-    f->env_cfg.atmos_n = cfg->atmos_n;
+    f->env_cfg.indices = f->prop.cfg.atmos;
+    f->env_cfg.atmos_n = f->prop.cfg.hp_exponent;
+    f->env_cfg.eop = f->prop.cfg.eop;
     nadir_env_default(&f->env);
-    if (fsw_wheels_realtime(&f->wheels) && adopt_bus_speeds(f, err) != 0) {
+    rc = fsw_wheels_realtime(&f->wheels) ? adopt_bus_speeds(f, err) : 0;
+    if (rc != 0) {
         fsw_wheels_close(&f->wheels);
-        return -1;
+        return rc;
     }
 
     bc = *bcfg;
@@ -247,20 +231,21 @@ int fsw_init(fsw_t *f, const sil_cfg_t *cfg, const fsw_opts_t *o,
                 bcfg->keys.n == 0 && !bcfg->insecure ? "; no command key and not insecure"
                                                      : "");
         fsw_wheels_close(&f->wheels);
-        return -1;
+        return rc;
     }
     nadir_bridge_set_time(&f->bridge, 0, f->s.t.tt_ns);
-    if (o->log_path != NULL && nadir_bridge_open_log(&f->bridge, o->log_path) != 0) {
+    rc = o->log_path != NULL ? nadir_bridge_open_log(&f->bridge, o->log_path) : 0;
+    if (rc != 0) {
         fprintf(err, "nadir-fsw: cannot write the LCM log %s: %s\n", o->log_path,
-                errno == EINVAL ? "a '?' in the path"
-                : errno == EEXIST ? "it exists and is not a regular file"
-                : "liblcm could not create it");
+                rc == -EINVAL ? "an empty path, or a '?' in it"
+                : rc == -EEXIST ? "it exists and is not a regular file"
+                : strerror(-rc));
         nadir_bridge_close(&f->bridge);
         fsw_wheels_close(&f->wheels);
-        return -1;
+        return rc;
     }
-    f->wall_start_s = fsw_mono_s();
-    f->cpu_start_s = fsw_process_cpu_s();
+    f->wall_start_s = nadir_clock_mono_s();
+    f->cpu_start_s = nadir_clock_process_cpu_s();
     (void)nadir_bridge_event(&f->bridge, NADIR_FSW_EVENT_T_KIND_START, 0, 0, -1,
                              (double)f->n_steps, 0);
     return 0;
@@ -275,8 +260,9 @@ static void refresh_env(fsw_t *f, FILE *err)
     }
     if (fsw_env_compute(&f->env_cfg, &f->s, &f->env, &model) != 0) {
         if (f->env_ok || f->k == 0) {
-            fprintf(err, "nadir-fsw: environment (%s) failed at t = %.3f s: aero and "
-                    "radiation torques off until it recovers\n", model,
+            fprintf(err, "nadir-fsw: environment (%s) failed at t = %.3f s: its "
+                    "telemetry (density, aero and radiation torques) off until it "
+                    "recovers\n", model,
                     (double)f->k * f->dt_s);
         }
         f->env_ok = 0;
@@ -323,7 +309,7 @@ static int serve_until(fsw_t *f, double deadline_s)
     int guard;
     /* bounded: each round either handles a message or waits out the rest */
     for (guard = 0; guard < 100000 && !f->stop; guard++) {
-        double left = deadline_s - fsw_mono_s();
+        double left = deadline_s - nadir_clock_mono_s();
         int ms;
         struct pollfd pfd;
         if (left <= 0.0) {
@@ -337,8 +323,9 @@ static int serve_until(fsw_t *f, double deadline_s)
             ms = FSW_BUS_SERVICE_MS;
         }
         if (poll(&pfd, 1, ms) > 0) {
-            if (nadir_bridge_poll(&f->bridge, 0) < 0) {
-                return -1;
+            int rc = nadir_bridge_poll(&f->bridge, 0);
+            if (rc < 0) {
+                return rc;
             }
         }
         service_bus(f);
@@ -351,13 +338,15 @@ static int serve_until(fsw_t *f, double deadline_s)
 static int pace(fsw_t *f, long k_next, FILE *err)
 {
     double deadline = f->wall_start_s + (double)k_next * f->dt_s;
-    if (fsw_mono_s() > deadline) {
+    int rc;
+    if (nadir_clock_mono_s() > deadline) {
         f->overruns++;
         return 0;
     }
-    if (serve_until(f, deadline) != 0) {
+    rc = serve_until(f, deadline);
+    if (rc != 0) {
         fprintf(err, "nadir-fsw: LCM receive failed\n");
-        return -1;
+        return rc;
     }
     return 0;
 }
@@ -378,11 +367,11 @@ static void progress(fsw_t *f, int last)
         }
         fprintf(stderr, "\r  t %8.0f / %.0f s  %3ld%%  pointing error %8.4f deg  "
                 "wall %6.1f s%s", t, total, pct, f->pointing_error_rad * 180.0 / NADIR_PI,
-                fsw_mono_s() - f->wall_start_s, last ? "\n" : "");
+                nadir_clock_mono_s() - f->wall_start_s, last ? "\n" : "");
     } else if (last || f->k % step10 == 0) {
         fprintf(stderr, "  t %8.0f / %.0f s  %3ld%%  pointing error %8.4f deg  "
                 "wall %6.1f s\n", t, total, pct, f->pointing_error_rad * 180.0 / NADIR_PI,
-                fsw_mono_s() - f->wall_start_s);
+                nadir_clock_mono_s() - f->wall_start_s);
     }
     fflush(stderr);
 }
@@ -400,14 +389,15 @@ int fsw_iterate(fsw_t *f, FILE *err)
     }
     f->now_ns = (uint64_t)llround((double)f->k * f->dt_s * 1e9);
     nadir_bridge_set_time(&f->bridge, f->now_ns, f->s.t.tt_ns);
-    if (nadir_bridge_poll(&f->bridge, 0) < 0) {
+    rc = nadir_bridge_poll(&f->bridge, 0);
+    if (rc < 0) {
         fprintf(err, "nadir-fsw: LCM receive failed\n");
-        return -1;
+        return rc;
     }
     (void)nadir_bridge_tick(&f->bridge);
 
     /* CPU time of a step: environment, wheels and propagator */
-    c0 = fsw_thread_cpu_s();
+    c0 = nadir_clock_thread_cpu_s();
     if (f->k % f->every_env == 0) {
         refresh_env(f, err);
     }
@@ -432,7 +422,7 @@ int fsw_iterate(fsw_t *f, FILE *err)
         note_wheel_faults(f, f->wst, n);
         bus_events(f);
     }
-    cpu_pre = fsw_thread_cpu_s() - c0;
+    cpu_pre = nadir_clock_thread_cpu_s() - c0;
 
     if (f->k % f->every_state == 0) {
         int64_t seq;
@@ -441,18 +431,21 @@ int fsw_iterate(fsw_t *f, FILE *err)
         }
         seq = f->bridge.seq_state;
         if (f->opt.lockstep) {
-            double deadline = fsw_mono_s() + f->opt.lockstep_wait_ms * 1e-3;
+            double deadline = nadir_clock_mono_s() + f->opt.lockstep_wait_ms * 1e-3;
             int guard;
             for (guard = 0; guard < 1000000 && f->bridge.last_state_seq < seq && !f->stop;
                  guard++) {
-                double left = deadline - fsw_mono_s();
+                double left = deadline - nadir_clock_mono_s();
                 if (left <= 0.0) {
                     f->lockstep_misses++;
                     break;
                 }
-                if (nadir_bridge_poll(&f->bridge, (int)ceil(left * 1e3)) < 0) {
+                /* (its own variable: rc holds the wheels' answer for the
+                 * plant below) */
+                int rp = nadir_bridge_poll(&f->bridge, (int)ceil(left * 1e3));
+                if (rp < 0) {
                     fprintf(err, "nadir-fsw: LCM receive failed\n");
-                    return -1;
+                    return rp;
                 }
             }
             /* the answer may have changed the wheels' setpoints */
@@ -474,8 +467,9 @@ int fsw_iterate(fsw_t *f, FILE *err)
         /* bus wheels: the step's torques are the momentum the wheels
          * exchange over it, known at its end: wait it out on the wall
          * clock (serving LCM and the bus), then poll */
-        if (pace(f, f->k + 1, err) != 0) {
-            return -1;
+        rc = pace(f, f->k + 1, err);
+        if (rc != 0) {
+            return rc;
         }
         rc = f->wheels.wif.poll(f->wheels.wif.ctx, f->now_ns, f->wst, n);
         if (rc != 0) {
@@ -486,7 +480,7 @@ int fsw_iterate(fsw_t *f, FILE *err)
             f->bus_polled = 1;
         }
     }
-    c0 = fsw_thread_cpu_s();
+    c0 = nadir_clock_thread_cpu_s();
     memset(&cmd, 0, sizeof cmd);
     if (rc != 0 || fsw_wheels_plant_torques(&f->wheels, f->wst, n, f->s.wheel_speed_rad_s,
                                             f->dt_s, cmd.wheel_torque_N_m) != 0) {
@@ -494,26 +488,25 @@ int fsw_iterate(fsw_t *f, FILE *err)
             cmd.wheel_torque_N_m[i] = 0.0;   /* nothing known: no torque */
         }
     }
-    st = nadir_prop_step(&f->prop, &f->s, f->env_ok ? &f->env : NULL, &cmd, f->dt_s);
-    if (st == NADIR_EINVAL && !f->env_ok) {
-        /* the environment is missing: step without the torques it drives */
-        uint32_t torques = f->prop.cfg.torques;
-        (void)nadir_prop_set_torques(&f->prop, torques & ~(NADIR_TORQUE_AERO | NADIR_TORQUE_SRP));
-        st = nadir_prop_step(&f->prop, &f->s, NULL, &cmd, f->dt_s);
-        (void)nadir_prop_set_torques(&f->prop, torques);
-    }
+    /* the core's own environment (env NULL): one atmosphere, Sun and Earth
+     * orientation for the orbit's forces and the attitude's torques, the
+     * same as `nadir propagate` of the scenario; f->env is telemetry only */
+    st = nadir_prop_step(&f->prop, &f->s, NULL, &cmd, f->dt_s);
     if (st < 0) {
         fprintf(err, "nadir-fsw: propagator step %ld failed (%s)\n", f->k,
                 nadir_status_str(st));
-        return -1;
+        return nadir_adapter_errno(st);
     }
-    nadir_bridge_note_step(&f->bridge, f->s.flags, cpu_pre + fsw_thread_cpu_s() - c0);
+    nadir_bridge_note_step(&f->bridge, f->s.flags, cpu_pre + nadir_clock_thread_cpu_s() - c0);
     f->k++;
     if (f->opt.progress) {
         progress(f, f->k == f->n_steps);
     }
-    if (f->opt.realtime && !bus && pace(f, f->k, err) != 0) {
-        return -1;
+    if (f->opt.realtime && !bus) {
+        int rp = pace(f, f->k, err);
+        if (rp != 0) {
+            return rp;
+        }
     }
     return f->k < f->n_steps ? 1 : 0;
 }
@@ -524,13 +517,13 @@ int fsw_run(fsw_t *f, FILE *err)
     do {
         rc = fsw_iterate(f, err);
     } while (rc > 0);
-    return rc < 0 ? -1 : 0;
+    return rc < 0 ? rc : 0;
 }
 
 void fsw_finish(fsw_t *f, FILE *err)
 {
-    double wall = fsw_mono_s() - f->wall_start_s;
-    double cpu = fsw_process_cpu_s() - f->cpu_start_s;
+    double wall = nadir_clock_mono_s() - f->wall_start_s;
+    double cpu = nadir_clock_process_cpu_s() - f->cpu_start_s;
     nadir_bridge_t *b = &f->bridge;
     /* the final state and health, then STOP */
     nadir_bridge_set_time(b, (uint64_t)llround((double)f->k * f->dt_s * 1e9), f->s.t.tt_ns);
