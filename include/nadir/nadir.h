@@ -9,6 +9,7 @@
 #ifndef NADIR_NADIR_H
 #define NADIR_NADIR_H
 
+#include "nadir/version.h"
 #include "nadir/config.h"
 #include "nadir/envelope.h"
 #include "nadir/status.h"

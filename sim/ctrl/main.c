@@ -26,51 +26,28 @@ static void on_signal(int sig)
     g_stop = 1;
 }
 
-static void usage(FILE *f)
-{
-    fputs("usage: nadir-ctrl SCENARIO [options]\n"
-          "  --ready              print 'ready' on stdout once subscribed\n"
-          "  --no-exit-on-stop    keep running after the flight module's STOP\n"
-          NADIR_LCM_OPT_HELP, f);
-}
+static const char k_usage[] =
+    "usage: nadir-ctrl SCENARIO [options]\n"
+    "  --ready              print 'ready' on stdout once subscribed\n"
+    "  --no-exit-on-stop    keep running after the flight module's STOP\n";
 
 int main(int argc, char **argv)
 {
     nadir_bridge_cfg_t bc;
     const char *scn = NULL;
-    int i = 1, rc, ready = 0, exit_on_stop = 1;
+    int rc, ready = 0, exit_on_stop = 1;
     struct sigaction sa;
     double c0;
+    const nadir_opt_t opts[] = {
+        {"--ready", NADIR_OPT_FLAG, &ready, 1, 0.0},
+        {"--no-exit-on-stop", NADIR_OPT_FLAG, &exit_on_stop, 0, 0.0},
+    };
 
     nadir_bridge_cfg_default(&bc);
-    while (i < argc) {
-        const char *a = argv[i];
-        rc = nadir_lcm_opt(argc, argv, &i, &bc, stderr);
-        if (rc < 0) {
-            return 2;
-        }
-        if (rc > 0) {
-            continue;
-        }
-        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
-            usage(stdout);
-            return 0;
-        } else if (strcmp(a, "--ready") == 0) {
-            ready = 1;
-        } else if (strcmp(a, "--no-exit-on-stop") == 0) {
-            exit_on_stop = 0;
-        } else if (a[0] != '-' && scn == NULL) {
-            scn = a;
-        } else {
-            fprintf(stderr, "nadir-ctrl: unexpected argument '%s'\n", a);
-            usage(stderr);
-            return 2;
-        }
-        i++;
-    }
-    if (scn == NULL) {
-        usage(stderr);
-        return 2;
+    rc = nadir_opt_parse(argc, argv, "nadir-ctrl", k_usage, opts, sizeof opts / sizeof opts[0],
+                         &bc, &scn, stdout, stderr);
+    if (rc != NADIR_OPT_RUN) {
+        return rc == NADIR_OPT_DONE ? 0 : 2;
     }
     if (sil_cfg_load(scn, &g_cfg, stderr) != 0) {
         return 2;

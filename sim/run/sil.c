@@ -40,6 +40,7 @@
 #include "ctrl.h"
 #include "fsw.h"
 #include "netns.h"
+#include "nadir/version.h"
 #include "report.h"
 
 #define MAX_ARGS 40
@@ -138,7 +139,9 @@ static void usage(FILE *f)
           "                 [--rate HZ] [--no-netns]\n"
           "  Runs nadir-fsw and nadir-ctrl on LCM (by default in a private network\n"
           "  namespace, or in one process over memq://), then writes DIR/sil.lcm,\n"
-          "  sil.csv, summary.txt and the plots.\n", f);
+          "  sil.csv, summary.txt and the plots.\n"
+          "  --version            print the version and exit\n"
+          "  -h, --help           this text\n", f);
 }
 
 /* Directory of this program (for nadir-fsw and nadir-ctrl beside it). */
@@ -436,6 +439,9 @@ int main(int argc, char **argv)
         const char *a = argv[i];
         if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
             usage(stdout);
+            return 0;
+        } else if (strcmp(a, "--version") == 0) {
+            printf("nadir-sil %s\n", nadir_version());
             return 0;
         } else if (strcmp(a, "--realtime") == 0) {
             o.realtime = 1;

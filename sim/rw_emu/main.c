@@ -27,6 +27,7 @@
 #include <unistd.h>
 
 #include "can_sock.h"
+#include "nadir/version.h"
 #include "rw_node.h"
 
 #ifdef NADIR_RW_EMU_LCM
@@ -130,7 +131,9 @@ static void usage(FILE *o)
 "  --rt-prio N            run the loop SCHED_FIFO at priority N (1..99; needs\n"
 "                         CAP_SYS_NICE): steadier timing on a loaded machine\n"
 "  --duration S           exit after S seconds (default: until SIGINT/SIGTERM)\n"
-"  -v                     print injections and NMT changes\n",
+"  -v                     print injections and NMT changes\n"
+"  --version              print the version and exit\n"
+"  -h, --help             this text\n",
             NADIR_MAX_WHEELS, LCM_NOTE);
 }
 
@@ -422,6 +425,10 @@ int main(int argc, char **argv)
         int used = 1, bad = 0;
         if (strcmp(o, "-h") == 0 || strcmp(o, "--help") == 0) {
             usage(stdout);
+            return 0;
+        } else if (strcmp(o, "--version") == 0) {
+            /* the macro: this program links the bus library, not the core */
+            printf("nadir-rw-emu %s\n", NADIR_VERSION_STRING);
             return 0;
         } else if (strcmp(o, "-v") == 0) {
             e.verbose = 1;

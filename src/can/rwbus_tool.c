@@ -21,6 +21,7 @@
 #include <time.h>
 
 #include "can_wheels.h"
+#include "nadir/version.h"
 #include "rwbus.h"
 
 /* ---- decode ------------------------------------------------------------ */
@@ -557,6 +558,22 @@ static int cmd_master(int argc, char **argv)
     return rc;
 }
 
+static void usage(FILE *f)
+{
+    fputs("usage: nadir-rwbus COMMAND [ARGS]\n"
+          "  decode [CANDUMP_LOG]   candump -L log (default stdin) -> decoded frames,\n"
+          "                         with their timestamps and enum names\n"
+          "  dbc                    print the bus's DBC\n"
+          "  sample                 every message at its field edges, as a candump -L log\n"
+          "  load [-n N] [--status-hz F] [--cmd-hz F] [--hk-hz F] [--hb-hz F]\n"
+          "       [--sync-hz F]     worst-case bus load\n"
+          "  master IFACE [-n N] [--speed W,..] [--torque T,..] [--duration S]\n"
+          "       [--rate HZ] [--timeout S] [--sync] [-q]\n"
+          "                         run the flight driver against wheels\n"
+          "  --version              print the version and exit\n"
+          "  -h, --help             this text\n", f);
+}
+
 int main(int argc, char **argv)
 {
     if (argc >= 2 && strcmp(argv[1], "decode") == 0) return cmd_decode(argc, argv);
@@ -564,9 +581,19 @@ int main(int argc, char **argv)
     if (argc >= 2 && strcmp(argv[1], "load") == 0) return cmd_load(argc, argv);
     if (argc >= 2 && strcmp(argv[1], "sample") == 0) return cmd_sample();
     if (argc >= 2 && strcmp(argv[1], "master") == 0) return cmd_master(argc, argv);
-    fprintf(stderr,
-            "usage: nadir-rwbus decode [CANDUMP_LOG] | dbc | sample | load [-n N] "
-            "[--status-hz F] [--cmd-hz F] [--hk-hz F] [--hb-hz F] [--sync-hz F] | "
-            "master IFACE [options]\n");
+    if (argc == 2 && (strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "--help") == 0
+                      || strcmp(argv[1], "help") == 0)) {
+        usage(stdout);
+        return 0;
+    }
+    if (argc == 2 && strcmp(argv[1], "--version") == 0) {
+        /* the macro: this program links the bus library, not the core */
+        printf("nadir-rwbus %s\n", NADIR_VERSION_STRING);
+        return 0;
+    }
+    if (argc >= 2) {
+        fprintf(stderr, "nadir-rwbus: unknown command '%s'\n", argv[1]);
+    }
+    usage(stderr);
     return 2;
 }

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "commands.h"
+#include "nadir/version.h"
 
 static void usage(FILE *f)
 {
@@ -14,7 +15,8 @@ static void usage(FILE *f)
           "  frames --mjd-utc T [...]          time scales and frame matrices\n"
           "  geodetic --itrs-m X Y Z | --lat-rad A --lon-rad B --h-m C\n"
           "                                    WGS84 geodetic <-> ITRS position\n"
-          "  help                              this text\n", f);
+          "  help, -h, --help                  this text\n"
+          "  --version                         print the version and exit\n", f);
 }
 
 int main(int argc, char **argv)
@@ -31,6 +33,10 @@ int main(int argc, char **argv)
     }
     if (strcmp(argv[1], "geodetic") == 0) {
         return cmd_geodetic(argc - 1, argv + 1);
+    }
+    if (strcmp(argv[1], "--version") == 0) {
+        printf("nadir %s\n", nadir_version());
+        return 0;
     }
     if (strcmp(argv[1], "help") == 0 || strcmp(argv[1], "--help") == 0
         || strcmp(argv[1], "-h") == 0) {

@@ -25,103 +25,64 @@ static void on_signal(int sig)
     g_fsw.stop = 1;
 }
 
-static void usage(FILE *f)
-{
-    fputs("usage: nadir-fsw SCENARIO [options]\n"
-          "  --wheels SPEC        wheel backend: model (default), can:IFACE (a CAN\n"
-          "                       interface: implies --realtime)\n"
-          "  --wheels-wait S      can: longest wait for the wheels at the start (5)\n"
-          "  --log PATH           also write an LCM log (file:// provider)\n"
-          "  --realtime           pace the steps to the wall clock\n"
-          "  --lockstep           wait for the command answering each state\n"
-          "  --lockstep-wait-ms N longest such wait (default 2000)\n"
-          "  --duration S         run S seconds (default: the scenario's)\n"
-          "  --rate HZ            state publication rate (default: sil_state_hz)\n"
-          "  --progress           progress line on stderr\n"
-          "  -v                   print every event on stderr\n"
-          NADIR_LCM_OPT_HELP, f);
-}
-
-static int num(const char *s, double *out)
-{
-    char *end;
-    double v = strtod(s, &end);
-    if (end == s || *end != '\0' || !(v > 0.0) || v > 1e12) {
-        return -1;
-    }
-    *out = v;
-    return 0;
-}
+static const char k_usage[] =
+    "usage: nadir-fsw SCENARIO [options]\n"
+    "  --wheels SPEC        wheel backend: model (default), can:IFACE (a CAN\n"
+    "                       interface: implies --realtime)\n"
+    "  --wheels-wait S      can: longest wait for the wheels at the start (5)\n"
+    "  --log PATH           also write an LCM log (file:// provider)\n"
+    "  --realtime           pace the steps to the wall clock\n"
+    "  --lockstep           wait for the command answering each state\n"
+    "  --lockstep-wait-ms N longest such wait (default 2000)\n"
+    "  --duration S         run S seconds (default: the scenario's)\n"
+    "  --rate HZ            state publication rate (default: sil_state_hz)\n"
+    "  --progress           progress line on stderr\n"
+    "  -v                   print every event on stderr\n";
 
 int main(int argc, char **argv)
 {
     fsw_opts_t o;
     nadir_bridge_cfg_t bc;
     const char *scn = NULL;
-    int i = 1, rc;
+    int rc;
+    int realtime = 0, lockstep = 0, progress = 0, verbose = 0;
     struct sigaction sa;
 
     fsw_opts_default(&o);
     nadir_bridge_cfg_default(&bc);
-    while (i < argc) {
-        const char *a = argv[i];
-        double v = 0.0;
-        rc = nadir_lcm_opt(argc, argv, &i, &bc, stderr);
-        if (rc < 0) {
-            return 2;
+    {
+        int wait_ms = o.lockstep_wait_ms;
+        const nadir_opt_t opts[] = {
+            {"--realtime", NADIR_OPT_FLAG, &realtime, 1, 0.0},
+            {"--lockstep", NADIR_OPT_FLAG, &lockstep, 1, 0.0},
+            {"--progress", NADIR_OPT_FLAG, &progress, 1, 0.0},
+            {"-v", NADIR_OPT_FLAG, &verbose, 1, 0.0},
+            {"--wheels", NADIR_OPT_STR, &o.wheels, 0, 0.0},
+            {"--wheels-wait", NADIR_OPT_NUM, &o.wheels_wait_s, 0, 3600.0},
+            {"--log", NADIR_OPT_STR, &o.log_path, 0, 0.0},
+            {"--lockstep-wait-ms", NADIR_OPT_INT, &wait_ms, 0, 600000.0},
+            {"--duration", NADIR_OPT_NUM, &o.duration_s, 0, 1e12},
+            {"--rate", NADIR_OPT_NUM, &o.state_hz, 0, 1e12},
+        };
+        rc = nadir_opt_parse(argc, argv, "nadir-fsw", k_usage, opts, sizeof opts / sizeof opts[0],
+                             &bc, &scn, stdout, stderr);
+        if (rc != NADIR_OPT_RUN) {
+            return rc == NADIR_OPT_DONE ? 0 : 2;
         }
-        if (rc > 0) {
-            continue;
-        }
-        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
-            usage(stdout);
-            return 0;
-        } else if (strcmp(a, "--realtime") == 0) {
-            o.realtime = 1;
-        } else if (strcmp(a, "--lockstep") == 0) {
-            o.lockstep = 1;
-        } else if (strcmp(a, "--progress") == 0) {
-            o.progress = 1;
-        } else if (strcmp(a, "-v") == 0) {
-            o.verbose = 1;
-        } else if (i + 1 < argc && strcmp(a, "--wheels") == 0) {
-            o.wheels = argv[++i];
-        } else if (i + 1 < argc && strcmp(a, "--wheels-wait") == 0) {
-            if (num(argv[++i], &o.wheels_wait_s) != 0 || o.wheels_wait_s > 3600.0) {
-                fprintf(stderr, "nadir-fsw: bad --wheels-wait '%s'\n", argv[i]);
-                return 2;
-            }
-        } else if (i + 1 < argc && strcmp(a, "--log") == 0) {
-            o.log_path = argv[++i];
-        } else if (i + 1 < argc && strcmp(a, "--lockstep-wait-ms") == 0) {
-            if (num(argv[++i], &v) != 0 || v > 600000.0) {
-                fprintf(stderr, "nadir-fsw: bad --lockstep-wait-ms '%s'\n", argv[i]);
-                return 2;
-            }
-            o.lockstep_wait_ms = (int)v;
-        } else if (i + 1 < argc && strcmp(a, "--duration") == 0) {
-            if (num(argv[++i], &o.duration_s) != 0) {
-                fprintf(stderr, "nadir-fsw: bad --duration '%s'\n", argv[i]);
-                return 2;
-            }
-        } else if (i + 1 < argc && strcmp(a, "--rate") == 0) {
-            if (num(argv[++i], &o.state_hz) != 0) {
-                fprintf(stderr, "nadir-fsw: bad --rate '%s'\n", argv[i]);
-                return 2;
-            }
-        } else if (a[0] != '-' && scn == NULL) {
-            scn = a;
-        } else {
-            fprintf(stderr, "nadir-fsw: unexpected argument '%s'\n", a);
-            usage(stderr);
-            return 2;
-        }
-        i++;
+        o.lockstep_wait_ms = wait_ms;
     }
-    if (scn == NULL) {
-        usage(stderr);
-        nadir_keyring_wipe(&bc.keys);
-        return 2;
+    /* the flags are copied, not pointed at: fsw_opts_t may hold them as bool */
+    if (realtime) {
+        o.realtime = 1;
+    }
+    if (lockstep) {
+        o.lockstep = 1;
+    }
+    if (progress) {
+        o.progress = 1;
+    }
+    if (verbose) {
+        o.verbose = 1;
     }
     if (bc.keys.n == 0 && !bc.insecure) {
         fputs("nadir-fsw: no command key: give --key-file [ID:]PATH (docs/security.md), "

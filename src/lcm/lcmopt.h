@@ -8,6 +8,9 @@
  *   --key-file [ID:]PATH a pre-shared command key (cmd_auth.h; ID 1 by
  *                        default; up to 4, distinct ids)
  *   --insecure           no key: commands without a MAC (said everywhere)
+ * and the one argument parser of nadir-fsw and nadir-ctrl (nadir_opt_parse):
+ * a table of the program's own options, the options above, --help,
+ * --version and one positional argument (the scenario).
  */
 #ifndef NADIR_LCM_LCMOPT_H
 #define NADIR_LCM_LCMOPT_H
@@ -34,5 +37,43 @@
  * missing, too long, or a key file is refused.
  */
 int nadir_lcm_opt(int argc, char **argv, int *i, nadir_bridge_cfg_t *cfg, FILE *err);
+
+/** Kind of a program option of nadir_opt_parse(). */
+typedef enum {
+    NADIR_OPT_FLAG,   /**< no value: *(int *)dst = flag_value */
+    NADIR_OPT_STR,    /**< a value, kept as given: *(const char **)dst */
+    NADIR_OPT_NUM,    /**< a number in (0, max]: *(double *)dst */
+    NADIR_OPT_INT     /**< a whole number in [1, max]: *(int *)dst */
+} nadir_opt_kind_t;
+
+/** One program option of nadir_opt_parse(). */
+typedef struct {
+    const char *name;         /**< "--realtime" */
+    nadir_opt_kind_t kind;
+    void *dst;                /**< where the value goes (type: see the kind) */
+    int flag_value;           /**< NADIR_OPT_FLAG: the value stored */
+    double max;               /**< NADIR_OPT_NUM, NADIR_OPT_INT: largest value */
+} nadir_opt_t;
+
+/** nadir_opt_parse(): the arguments were taken, run the program. */
+#define NADIR_OPT_RUN 0
+/** nadir_opt_parse(): --help or --version was printed: exit 0. */
+#define NADIR_OPT_DONE 1
+/** nadir_opt_parse(): bad usage, said on err (and the usage): exit 2. */
+#define NADIR_OPT_USAGE (-1)
+
+/**
+ * Parse argv of program prog (its name in messages and in --version):
+ * each of opts[0..n_opts), the LCM options above (into cfg), -h/--help
+ * (usage_head then NADIR_LCM_OPT_HELP on out), --version ("prog VERSION"
+ * on out, nadir_version()) and exactly one positional argument (into
+ * *positional).  A number out of its range, a missing value, an unknown
+ * option or a second positional is refused with its name on err; on
+ * NADIR_OPT_DONE and NADIR_OPT_USAGE the keys already read are wiped.
+ * Values may be given as "--name VALUE" only.
+ */
+int nadir_opt_parse(int argc, char **argv, const char *prog, const char *usage_head,
+                    const nadir_opt_t *opts, size_t n_opts, nadir_bridge_cfg_t *cfg,
+                    const char **positional, FILE *out, FILE *err);
 
 #endif /* NADIR_LCM_LCMOPT_H */
