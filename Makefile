@@ -10,7 +10,7 @@
 #                   sim/scenarios/default.scn into build/run/default.csv
 #   make check      purity of the core: no heap, no stdio, no writable globals
 #   make stack      worst-case stack per public entry point of the core
-#   make install    PREFIX=/usr/local DESTDIR=
+#   make install    PREFIX=/usr/local DESTDIR= (mk/package.mk; make uninstall)
 #   make deps       only the Debian packages the tests need (as root)
 #   make clean      remove build/
 #
@@ -114,13 +114,7 @@ run-demo: all
 	$(B)/bin/nadir propagate sim/scenarios/default.scn -o $(B)/run/default.csv
 	@echo "wrote $(B)/run/default.csv"
 
-install: all
-	install -d $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/include/nadir \
-	    $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig
-	install -m 644 $(B)/libnadir.a $(DESTDIR)$(PREFIX)/lib/
-	install -m 644 include/nadir/*.h $(DESTDIR)$(PREFIX)/include/nadir/
-	install -m 755 $(B)/bin/nadir $(DESTDIR)$(PREFIX)/bin/
-	sed 's|@PREFIX@|$(PREFIX)|' tools/nadir.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/nadir.pc
+# install, uninstall: mk/package.mk
 
 clean:
 	rm -rf $(B)

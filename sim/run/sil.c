@@ -135,11 +135,17 @@ static ctrl_node_t g_ctrl;
 
 static void usage(FILE *f)
 {
-    fputs("usage: nadir-sil SCENARIO -o DIR [--url URL] [--realtime] [--duration S]\n"
-          "                 [--rate HZ] [--no-netns]\n"
+    fputs("usage: nadir-sil SCENARIO -o DIR [options]\n"
           "  Runs nadir-fsw and nadir-ctrl on LCM (by default in a private network\n"
           "  namespace, or in one process over memq://), then writes DIR/sil.lcm,\n"
           "  sil.csv, summary.txt and the plots.\n"
+          "  -o DIR               the run's directory (made if missing)\n"
+          "  --url URL            run on this LCM bus, live (memq://: in this process;\n"
+          "                       udpm://...?ttl=0: seen by lcm-spy on this machine)\n"
+          "  --realtime           pace the flight module to the wall clock\n"
+          "  --duration S         run S seconds (default: the scenario's)\n"
+          "  --rate HZ            state publication rate (default: sil_state_hz)\n"
+          "  --no-netns           no private namespace: both in this process (memq://)\n"
           "  --version            print the version and exit\n"
           "  -h, --help           this text\n", f);
 }

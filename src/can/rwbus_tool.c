@@ -565,11 +565,11 @@ static void usage(FILE *f)
           "                         with their timestamps and enum names\n"
           "  dbc                    print the bus's DBC\n"
           "  sample                 every message at its field edges, as a candump -L log\n"
-          "  load [-n N] [--status-hz F] [--cmd-hz F] [--hk-hz F] [--hb-hz F]\n"
-          "       [--sync-hz F]     worst-case bus load\n"
-          "  master IFACE [-n N] [--speed W,..] [--torque T,..] [--duration S]\n"
-          "       [--rate HZ] [--timeout S] [--sync] [-q]\n"
-          "                         run the flight driver against wheels\n"
+          "  load [options]         worst-case bus load; options: -n N, --status-hz F,\n"
+          "                         --cmd-hz F, --hk-hz F, --hb-hz F, --sync-hz F\n"
+          "  master IFACE [options] run the flight driver against wheels; options:\n"
+          "                         -n N, --speed W,.., --torque T,.., --duration S,\n"
+          "                         --rate HZ, --timeout S, --sync, -q\n"
           "  --version              print the version and exit\n"
           "  -h, --help             this text\n", f);
 }
