@@ -21,6 +21,8 @@ sim time, the last pointing error and the mean rates, then writes the CSV if
 asked.  Exit status 0, 1 when the log holds no state at all, 2 on bad usage.
 """
 import argparse
+import os
+import stat
 import sys
 
 import lcm
@@ -74,6 +76,10 @@ def main(argv):
     ap.add_argument("--csv", help="also write the table as CSV")
     args = ap.parse_args(argv)
     try:
+        # a log is a file: a device or a FIFO (/dev/zero) would be read forever
+        if not stat.S_ISREG(os.stat(args.log).st_mode):
+            print("read_log.py: %s: not a regular file" % args.log, file=sys.stderr)
+            return 2
         df, skipped = read_states(args.log, args.channel)
     except (IOError, OSError, ValueError) as e:
         print("read_log.py: %s: %s" % (args.log, e), file=sys.stderr)
