@@ -272,8 +272,11 @@ int cmd_propagate(int argc, char **argv)
     nadir_prop_t p;
     nadir_state_t s;
     uint32_t seen = 0;
-    long k, rows = 0;
+    long k, rows = 0, pct = 0;
     int i, fd, rc = 0, wr_err = 0;
+    /* progress on a terminal only: a percentage line on stderr, redrawn at
+       each whole per cent of the steps and erased at the end */
+    const int progress = isatty(STDERR_FILENO);
 
     for (i = 1; i < argc; i++) {
         if (strcmp(argv[i], "-o") == 0 && i + 1 < argc && out_path == NULL) {
@@ -358,6 +361,9 @@ int cmd_propagate(int argc, char **argv)
             st = nadir_prop_step(&p, &s, env, &sc.cmd, sc.step_s);
         }
         if (st < 0) {
+            if (progress && pct > 0) {
+                fputs("\r\033[K", stderr);   /* the message replaces the progress line */
+            }
             fprintf(stderr, "%s: step %ld (from t = %.17g s) failed: %s%s\n", cmd, k,
                     nadir_time_diff_s(s.t, sc.t0), nadir_status_str(st),
                     st == NADIR_ERANGE ? " (a model left its range: e.g. the orbit fell "
@@ -371,8 +377,16 @@ int cmd_propagate(int argc, char **argv)
             break;
         }
         if ((s.flags & ~seen) != 0) {
+            if (progress && pct > 0) {
+                fputs("\r\033[K", stderr);   /* the message replaces the progress line */
+            }
             warn_flags(s.flags & ~seen, nadir_time_diff_s(s.t, sc.t0));
             seen |= s.flags;
+        }
+        if (progress && k * 100 / sc.n_steps != pct) {
+            pct = k * 100 / sc.n_steps;
+            fprintf(stderr, "\r%s: %3ld%% (t = %.0f of %.0f s)", cmd, pct,
+                    nadir_time_diff_s(s.t, sc.t0), sc.duration_s);
         }
         if (k % sc.output_every == 0) {
             if ((i = row(out, &sc, &s)) != 0) {
@@ -382,6 +396,9 @@ int cmd_propagate(int argc, char **argv)
                 rows++;
             }
         }
+    }
+    if (progress && pct > 0) {
+        fputs("\r\033[K", stderr);
     }
     if (out != stdout) {
         if (wr_err) {

@@ -69,6 +69,8 @@ typedef struct {
     long wheel_line[NADIR_MAX_WHEELS];
     long surface_line[NADIR_MAX_SURFACES];
     char gfc_path[SCN_MAX_LINE + 1];  /* value of gravity_file */
+    long n_sil;                  /* sil_ keys passed over (nadir-fsw's) */
+    long sil_line;               /* the first of them */
 } pctx_t;
 
 static int fail(const pctx_t *c, long line, int key, const char *fmt, ...)
@@ -337,6 +339,14 @@ static int parse_line(pctx_t *c, scn_t *s, long ln, char *key, char *v,
         if (strcmp(key, key_names[k]) == 0) {
             break;
         }
+    }
+    if (k == K_COUNT && strncmp(key, "sil_", 4) == 0) {
+        /* a SIL scenario is a propagate scenario plus the keys of the
+           SIL run (docs/lcm.md): those are nadir-fsw's, checked there */
+        if (c->n_sil++ == 0) {
+            c->sil_line = ln;
+        }
+        return 0;
     }
     if (k == K_COUNT) {
         fprintf(c->err, "%s:%ld: unknown key '%s'\n", c->name, ln, key);
@@ -1305,6 +1315,11 @@ int scn_parse(FILE *in, const char *name, scn_t *s, FILE *err)
         goto out;
     }
     rc = finish(c, s, wheel_torque, n_wheel_torque);
+    if (rc == 0 && c->n_sil > 0) {
+        fprintf(c->err, "%s:%ld: note: %ld sil_ key%s ignored (the SIL run's, read by "
+                "nadir-fsw); q_icrf_body and w_body_rad_s are used as written\n",
+                c->name, c->sil_line, c->n_sil, c->n_sil == 1 ? "" : "s");
+    }
 out:
     free(rd);
     free(c);
