@@ -11,7 +11,10 @@
 #    every class of bad value (missing, empty, zero, negative, NaN, Inf,
 #    beyond the range, trailing junk, fraction for a whole number, a
 #    second positional, an unknown option) exits 2 before anything runs,
-#    with the option's name on stderr and nothing on stdout.
+#    with the option's name on stderr and nothing on stdout;
+#  - nadir-rw-emu, nadir-rwbus master and nadir-fsw --wheels can: on a CAN
+#    interface that is not there (or a kernel without CAN) say what to do:
+#    modprobe vcan.
 set -u
 b=${1:-build}
 tmp=$(mktemp -d)
@@ -109,6 +112,21 @@ if [ -x "$b/bin/nadir-fsw" ] && [ -x "$b/bin/nadir-ctrl" ]; then
     if [ $rc -eq 2 ] && grep -q "none.scn" "$tmp/e"; then ok
     else no "good options: exit $rc, stderr '$(head -c 300 "$tmp/e")'"; fi
 fi
+
+# --- a CAN interface that is not there says what to do -------------------
+# (here the kernel may have no CAN at all, or no such interface: either
+# way the message names modprobe vcan)
+can_hint() { # NAME CMD...
+    name=$1; shift
+    timeout 20 "$@" >"$tmp/o" 2>"$tmp/e" </dev/null; rc=$?
+    echo "$name: exit $rc: $(tail -n 1 "$tmp/e")"
+    if [ $rc -ne 0 ] && [ $rc -ne 124 ] && grep -q "modprobe vcan" "$tmp/e"; then ok
+    else no "$name on a missing CAN interface: exit $rc, stderr '$(head -c 300 "$tmp/e")'"; fi
+}
+can_hint nadir-rw-emu "$b/bin/nadir-rw-emu" -i nadirnone0 --duration 1
+can_hint "nadir-rwbus master" "$b/bin/nadir-rwbus" master nadirnone0 --duration 0.1
+[ -x "$b/bin/nadir-fsw" ] && can_hint "nadir-fsw --wheels can:" "$b/bin/nadir-fsw" "$scn" \
+    --url memq:// --insecure --wheels can:nadirnone0 --wheels-wait 1 --duration 1
 
 p=$(grep -c ok "$tmp/tally"); f=$(grep -c no "$tmp/tally")
 echo "$p passed, $f failed"

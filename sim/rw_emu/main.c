@@ -540,7 +540,8 @@ int main(int argc, char **argv)
     }
     rc = nadir_can_sock_open(&e.sock, ifname, filt, 3, 0);
     if (rc < 0) {
-        fprintf(stderr, "nadir-rw-emu: %s: %s\n", ifname, strerror(-rc));
+        fprintf(stderr, "nadir-rw-emu: %s: %s%s\n", ifname, strerror(-rc),
+                nadir_can_open_hint(rc));
         return 1;
     }
     if (ctl != NULL) {

@@ -22,6 +22,19 @@
 #define SO_RXQ_OVFL 40
 #endif
 
+const char *nadir_can_open_hint(int err)
+{
+    if (err == -EAFNOSUPPORT || err == -EPROTONOSUPPORT) {
+        return " (the kernel has no CAN: modprobe vcan (and can, can_raw), or run "
+               "tests/test_can_vcan.sh, which boots a kernel that has it)";
+    }
+    if (err == -ENODEV) {
+        return " (no such interface; a virtual one: modprobe vcan && ip link add dev "
+               "vcan0 type vcan && ip link set vcan0 up)";
+    }
+    return "";
+}
+
 int nadir_can_sock_open(nadir_can_sock_t *s, const char *ifname,
                         const nadir_can_filter_t *filt, size_t nfilt,
                         int errors)

@@ -59,6 +59,16 @@ int nadir_can_sock_open(nadir_can_sock_t *s, const char *ifname,
                         const nadir_can_filter_t *filt, size_t nfilt,
                         int errors);
 
+/**
+ * What to do about a failed nadir_can_sock_open() (or a driver open that
+ * calls it), for its error message: err is its return value (negative).
+ * Returns a constant sentence, "" when there is nothing to add.
+ * -EAFNOSUPPORT: "the kernel has no CAN: modprobe vcan (and can, can_raw),
+ * or run tests/test_can_vcan.sh, which boots a kernel that has it";
+ * -ENODEV: how to make a virtual interface.
+ */
+const char *nadir_can_open_hint(int err);
+
 /** Queue one frame; 0 or a negative errno value (never blocks). */
 int nadir_can_sock_send(nadir_can_sock_t *s, const nadir_can_frame_t *f);
 

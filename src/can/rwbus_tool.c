@@ -8,10 +8,11 @@
  *   nadir-rwbus load [options]       worst-case bus load
  *   nadir-rwbus master IFACE [opts]  run the flight driver against wheels
  *
- * decode prints one line per frame, "LINE MESSAGE Signal=value ...", with
+ * decode prints one line per frame, "LINE (TIME) MESSAGE Signal=value ...",
+ * the time as the log gives it, enum values as Name(value), with
  * the DBC's message and signal names and physical values, so that a decoder
  * working from the DBC (cantools) can be compared with this codec line by
- * line; rejected frames print "LINE REJECT reason" and a summary goes to
+ * line; rejected frames print "LINE (TIME) REJECT reason" and a summary goes to
  * stderr.
  */
 #include <errno.h>
@@ -74,31 +75,64 @@ static int parse_candump(const char *line, nadir_can_frame_t *f)
     return 0;
 }
 
-static void print_msg(unsigned long line, const nadir_rwbus_msg_t *m)
+/* "Name(value)" for a value the DBC's VAL_ table names, else "value" */
+static void print_enum(const char *sig, unsigned v, const unsigned *vals,
+                       const char *const *names, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {
+        if (vals[i] == v) {
+            printf(" %s=%s(%u)", sig, names[i], v);
+            return;
+        }
+    }
+    printf(" %s=%u", sig, v);
+}
+
+/* the VAL_ tables of cmd_dbc() */
+static const unsigned k_nmt_cs[] = {1, 2, 128, 129, 130};
+static const char *const k_nmt_cs_names[] = {"Start", "Stop", "PreOperational", "ResetNode",
+                                             "ResetCommunication"};
+static const unsigned k_mode[] = {0, 1, 2, 3};
+static const char *const k_mode_names[] = {"Idle", "Speed", "Torque", "Brake"};
+static const unsigned k_nmt_state[] = {0, 4, 5, 127};
+static const char *const k_nmt_state_names[] = {"BootUp", "Stopped", "Operational",
+                                                "PreOperational"};
+static const unsigned k_emcy[] = {0, 8960, 12544, 16896, 28961, 33824, 33296, 33360, 33792};
+static const char *const k_emcy_names[] = {"ErrorReset", "Current", "Voltage", "Temperature",
+                                           "MotorBlocked", "CanPassive", "PdoLength",
+                                           "RpdoTimeout", "Overspeed"};
+#define N_OF(a) (sizeof (a) / sizeof (a)[0])
+
+static void print_msg(unsigned long line, const char *ts, const nadir_rwbus_msg_t *m)
 {
     static const char *const fault_names[8] = {
         "FaultOverspeed", "FaultOvertemp", "FaultStuck", "FaultOvercurrent",
         "FaultCmdTimeout", "FaultCmdRejected", "FaultBusPassive",
         "FaultUndervolt"};
     unsigned b;
-    printf("%lu ", line);
+    printf("%lu %s ", line, ts);
     switch (m->kind) {
     case NADIR_RWBUS_NMT:
-        printf("NMT Command=%u TargetNode=%u\n", m->u.nmt.cs, m->u.nmt.target);
+        printf("NMT");
+        print_enum("Command", m->u.nmt.cs, k_nmt_cs, k_nmt_cs_names, N_OF(k_nmt_cs));
+        printf(" TargetNode=%u\n", m->u.nmt.target);
         break;
     case NADIR_RWBUS_SYNC:
         if (m->u.sync.has_counter) printf("SYNC Counter=%u\n", m->u.sync.counter);
         else printf("SYNC\n");
         break;
     case NADIR_RWBUS_EMCY:
-        printf("RW%u_EMCY ErrorCode=%u ErrorRegister=%u WheelFaults=%u\n",
-               m->node, m->u.emcy.code, m->u.emcy.error_register,
+        printf("RW%u_EMCY", m->node);
+        print_enum("ErrorCode", m->u.emcy.code, k_emcy, k_emcy_names, N_OF(k_emcy));
+        printf(" ErrorRegister=%u WheelFaults=%u\n", m->u.emcy.error_register,
                m->u.emcy.faults);
         break;
     case NADIR_RWBUS_STATUS:
-        printf("RW%u_Status Speed=%.10g Current=%.10g EchoSeq=%u Mode=%u",
+        printf("RW%u_Status Speed=%.10g Current=%.10g EchoSeq=%u",
                m->node, m->u.status.speed_rad_s, m->u.status.current_A,
-               m->u.status.echo_seq, m->u.status.mode);
+               m->u.status.echo_seq);
+        print_enum("Mode", m->u.status.mode, k_mode, k_mode_names, N_OF(k_mode));
         for (b = 0; b < 8u; b++) {
             printf(" %s=%u", fault_names[b], (m->u.status.faults >> b) & 1u);
         }
@@ -107,8 +141,9 @@ static void print_msg(unsigned long line, const nadir_rwbus_msg_t *m)
     case NADIR_RWBUS_CMD: {
         static const char *const sp[4] = {"SetpointIdle", "SetpointSpeed",
                                           "SetpointTorque", "SetpointBrake"};
-        printf("RW%u_Cmd Mode=%u Seq=%u %s=%.10g Timeout=%.10g\n", m->node,
-               m->u.cmd.mode, m->u.cmd.seq, sp[m->u.cmd.mode & 3u],
+        printf("RW%u_Cmd", m->node);
+        print_enum("Mode", m->u.cmd.mode, k_mode, k_mode_names, N_OF(k_mode));
+        printf(" Seq=%u %s=%.10g Timeout=%.10g\n", m->u.cmd.seq, sp[m->u.cmd.mode & 3u],
                m->u.cmd.setpoint, m->u.cmd.timeout_s);
         break;
     }
@@ -119,9 +154,31 @@ static void print_msg(unsigned long line, const nadir_rwbus_msg_t *m)
                m->u.hk.rx_errors);
         break;
     default:
-        printf("RW%u_Heartbeat NmtState=%u\n", m->node, m->u.hb.state);
+        printf("RW%u_Heartbeat", m->node);
+        print_enum("NmtState", m->u.hb.state, k_nmt_state, k_nmt_state_names,
+                   N_OF(k_nmt_state));
+        printf("\n");
         break;
     }
+}
+
+/* the "(seconds.micro)" of a candump -L line, as written, or "(-)" when
+ * the line has none or an odd one (digits and one '.', at most 30) */
+static void log_time(const char *line, char *ts, size_t len)
+{
+    size_t i = 1, dots = 0;
+    if (line[0] == '(') {
+        while (i < 31 && ((line[i] >= '0' && line[i] <= '9') || line[i] == '.')) {
+            dots += line[i] == '.';
+            i++;
+        }
+        if (line[i] == ')' && i > 1 && dots <= 1 && i + 2 <= len) {
+            memcpy(ts, line, i + 1);
+            ts[i + 1] = '\0';
+            return;
+        }
+    }
+    snprintf(ts, len, "(-)");
 }
 
 static int cmd_decode(int argc, char **argv)
@@ -143,15 +200,19 @@ static int cmd_decode(int argc, char **argv)
         nadir_can_frame_t f;
         nadir_rwbus_msg_t m;
         nadir_rwbus_reject_t why;
+        char ts[40];
         n++;
-        if (parse_candump(line, &f) != 0) continue;
+        if (parse_candump(line, &f) != 0) {
+            continue;
+        }
         frames++;
+        log_time(line, ts, sizeof ts);
         if (nadir_rwbus_decode(&f, &m, &why, &st) == NADIR_OK) {
             ok++;
-            print_msg(n, &m);
+            print_msg(n, ts, &m);
         } else {
             bad++;
-            printf("%lu REJECT %s\n", n, nadir_rwbus_reject_str(why));
+            printf("%lu %s REJECT %s\n", n, ts, nadir_rwbus_reject_str(why));
         }
     }
     fprintf(stderr, "nadir-rwbus: %lu frames, %lu decoded, %lu rejected", frames,
@@ -257,6 +318,18 @@ static int cmd_dbc(void)
                "every 100 ms\";\n", NADIR_RWBUS_FC_HEARTBEAT + n);
         printf("CM_ BO_ %u \"Emergency (CiA 301): error code, error register "
                "1001h, wheel fault bits\";\n", NADIR_RWBUS_FC_EMCY + n);
+    }
+    /* the cycle time of the periodic messages, for tools that show or
+       check rates (GenMsgCycleTime, ms; 0: sent on event) */
+    printf("\nBA_DEF_ BO_ \"GenMsgCycleTime\" INT 0 65535;\n");
+    printf("BA_DEF_DEF_ \"GenMsgCycleTime\" 0;\n");
+    for (n = 1; n <= NADIR_RWBUS_NODE_MAX; n++) {
+        printf("BA_ \"GenMsgCycleTime\" BO_ %u %u;\n", NADIR_RWBUS_FC_STATUS + n,
+               (unsigned)(NADIR_RWBUS_STATUS_PERIOD_NS / 1000000ULL));
+        printf("BA_ \"GenMsgCycleTime\" BO_ %u %u;\n", NADIR_RWBUS_FC_HK + n,
+               (unsigned)(NADIR_RWBUS_HK_PERIOD_NS / 1000000ULL));
+        printf("BA_ \"GenMsgCycleTime\" BO_ %u %u;\n", NADIR_RWBUS_FC_HEARTBEAT + n,
+               (unsigned)(NADIR_RWBUS_HEARTBEAT_PERIOD_NS / 1000000ULL));
     }
     printf("\n");
     printf("VAL_ 0 Command 1 \"Start\" 2 \"Stop\" 128 \"PreOperational\" "
@@ -512,7 +585,8 @@ static int cmd_master(int argc, char **argv)
     if (cfg.use_sync) cfg.status_period_ns = (uint64_t)(1e9 / rate);
     rc = nadir_can_wheels_open_cfg(&cw, argv[2], n, &cfg, &wif);
     if (rc < 0) {
-        fprintf(stderr, "nadir-rwbus master: %s: %s\n", argv[2], strerror(-rc));
+        fprintf(stderr, "nadir-rwbus master: %s: %s%s\n", argv[2], strerror(-rc),
+                nadir_can_open_hint(rc));
         return 1;
     }
     cmd.n = n;

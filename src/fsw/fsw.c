@@ -172,8 +172,9 @@ int fsw_init(fsw_t *f, const sil_cfg_t *cfg, const fsw_opts_t *o,
     f->opt = *o;
     rc = fsw_wheels_open(&f->wheels, o->wheels, &cfg->scn.sc);
     if (rc != 0) {
-        fprintf(err, "nadir-fsw: wheels '%s': %s\n", o->wheels,
-                rc == -ENOTSUP ? "backend not built into this program" : strerror(-rc));
+        fprintf(err, "nadir-fsw: wheels '%s': %s%s\n", o->wheels,
+                rc == -ENOTSUP ? "backend not built into this program" : strerror(-rc),
+                rc == -ENOTSUP ? "" : nadir_can_open_hint(rc));
         return -1;
     }
     if (fsw_wheels_realtime(&f->wheels) && !f->opt.realtime) {
