@@ -113,6 +113,26 @@ if [ -x "$b/bin/nadir-fsw" ] && [ -x "$b/bin/nadir-ctrl" ]; then
     else no "good options: exit $rc, stderr '$(head -c 300 "$tmp/e")'"; fi
 fi
 
+# --- nadir-rwbus decode: the log's timestamps, enum names -----------------
+rb=$b/bin/nadir-rwbus
+"$rb" sample >"$tmp/s.log" && "$rb" decode "$tmp/s.log" >"$tmp/s.dec" 2>/dev/null
+n_s=$(wc -l <"$tmp/s.log")
+n_same=$(awk 'NR == FNR { t[FNR] = $1; next } t[$1] == $2 { n++ } END { print n + 0 }' \
+         "$tmp/s.log" "$tmp/s.dec")
+echo "decode: $n_same of $n_s sample frames keep their timestamp"
+if [ "$n_s" -gt 100 ] && [ "$n_same" -eq "$n_s" ]; then ok; else no "decode timestamps: $n_same of $n_s"; fi
+n_enum=$(grep -c 'Mode=\(Idle\|Speed\|Torque\|Brake\)([0-3]) ' "$tmp/s.dec")
+n_hb=$(grep -c 'NmtState=\(BootUp\|Stopped\|Operational\|PreOperational\)(' "$tmp/s.dec")
+echo "decode: $n_enum Mode and $n_hb NmtState values by name"
+if [ "$n_enum" -gt 10 ] && [ "$n_hb" -gt 3 ]; then ok; else no "enum names: $n_enum Mode, $n_hb NmtState"; fi
+# forged timestamps are not copied through
+f181=$(grep -m 1 ' 181#' "$tmp/s.log" | cut -d' ' -f3)
+{ echo "(1.2.3) vcan0 $f181"; echo "($(printf '%050d' 7)) vcan0 $f181"; echo "(12a) vcan0 $f181"
+  echo "() vcan0 $f181"; echo "(17028.5) vcan0 $f181"; } >"$tmp/forged.log"
+"$rb" decode "$tmp/forged.log" 2>/dev/null | cut -d' ' -f2 | tr '\n' ' ' >"$tmp/o"
+if [ "$(cat "$tmp/o")" = "(-) (-) (-) (-) (17028.5) " ]; then ok
+else no "forged timestamps: $(cat "$tmp/o")"; fi
+
 # --- a CAN interface that is not there says what to do -------------------
 # (here the kernel may have no CAN at all, or no such interface: either
 # way the message names modprobe vcan)
