@@ -277,12 +277,20 @@ static int write_plots(const char *dir, int nw, FILE *err)
         fprintf(err, "cannot write %s/plots.gp\n", dir);
         return -1;
     }
+    /* the script finds sil.csv beside itself (ARG0: its own path), so
+       that `gnuplot DIR/plots.gp` works from any directory */
     fprintf(g, "# gnuplot script written by nadir-sil-report: gnuplot %s/plots.gp\n"
+               "# (from any directory: it reads sil.csv beside itself)\n"
+               "d = ARG0; i = strlen(d)\n"
+               "while (i > 0 && d[i:i] ne '/') { i = i - 1 }\n"
+               "if (i > 0) { cd d[1:i] }\n"
                "set datafile separator ','\n"
                "set terminal pngcairo size 1000,600 noenhanced\n"
                "set key outside right\nset grid\nset xlabel 't (s)'\n"
-               "set lmargin 12\nset rmargin 22\n"
-               "cd '%s'\n", dir, dir);
+               "set lmargin 12\nset rmargin 22\n", dir);
+    /* each figure: the first 300 s (the acquisition transient) on a linear
+       scale, then the whole run on a logarithmic one (magnitudes), where
+       the steady state, orders of magnitude smaller, can be seen */
     fputs("set output 'pointing.png'\n"
           "set multiplot layout 2,1 title 'Pointing error: angle between the Body and LVLH axes'\n"
           "set title 'first 300 s'\nset ylabel 'deg'\nset xrange [0:300]\n"
@@ -290,29 +298,44 @@ static int write_plots(const char *dir, int nw, FILE *err)
           "set title 'whole run'\nset xrange [*:*]\nset logscale y\n"
           "plot 'sil.csv' using 1:3 with lines title 'error'\nunset logscale y\n"
           "unset multiplot\n", g);
-    fputs("set output 'rates.png'\nset title 'Body rate relative to LVLH (LVLH axes)'\n"
-          "set ylabel 'rad/s'\n"
+    fputs("set output 'rates.png'\n"
+          "set multiplot layout 2,1 title 'Body rate relative to LVLH (LVLH axes)'\n"
+          "set title 'first 300 s'\nset ylabel 'rad/s'\nset xrange [0:300]\n"
           "plot 'sil.csv' using 1:8 with lines title 'x', '' using 1:9 with lines title 'y', "
-          "'' using 1:10 with lines title 'z'\n", g);
+          "'' using 1:10 with lines title 'z'\n"
+          "set title 'whole run, magnitude'\nset xrange [*:*]\nset logscale y\n"
+          "plot 'sil.csv' using 1:(sqrt($8**2+$9**2+$10**2)+1e-15) with lines title '|w|'\n"
+          "unset logscale y\nunset multiplot\n", g);
     fputs("set output 'wheels.png'\nset title 'Wheel speeds (relative to the body)'\n"
           "set ylabel 'rad/s'\nplot ", g);
     for (i = 0; i < nw; i++) {
         fprintf(g, "%s'sil.csv' using 1:%d with lines title 'wheel %d'", i ? ", " : "",
                 14 + i, i + 1);
     }
-    fputs("\nset output 'torques.png'\nset multiplot layout 2,1 title 'Torques'\n"
-          "set title 'wheel motor torques'\nset ylabel 'N m'\nplot ", g);
+    fputs("\nset output 'torques.png'\nset terminal pngcairo size 1000,900 noenhanced\n"
+          "set multiplot layout 3,1 title 'Torques'\n"
+          "set title 'wheel motor torques, first 300 s'\nset ylabel 'N m'\n"
+          "set xrange [0:300]\nplot ", g);
     for (i = 0; i < nw; i++) {
         fprintf(g, "%s'sil.csv' using 1:%d with lines title 'wheel %d'", i ? ", " : "",
                 14 + nw + i, i + 1);
     }
+    /* after the transient the motor torques hold friction and the slow
+       environmental torques: a linear scale of their own shows them */
+    fputs("\nset title 'wheel motor torques after the first 300 s'\nset xrange [300:*]\n"
+          "plot ", g);
+    for (i = 0; i < nw; i++) {
+        fprintf(g, "%s'sil.csv' using 1:%d with lines title 'wheel %d'", i ? ", " : "",
+                14 + nw + i, i + 1);
+    }
+    fputs("\nset xrange [*:*]\nset logscale y", g);
     {
         int c = 14 + 3 * nw;   /* first environmental torque column */
-        fprintf(g, "\nset title 'environmental torques, magnitude'\nset logscale y\n"
+        fprintf(g, "\nset title 'environmental torques, magnitude'\n"
                    "plot 'sil.csv' using 1:(sqrt($%d**2+$%d**2+$%d**2)) with lines title "
                    "'gravity gradient', '' using 1:(sqrt($%d**2+$%d**2+$%d**2)) with lines "
                    "title 'aerodynamic', '' using 1:(sqrt($%d**2+$%d**2+$%d**2)+1e-12) with "
-                   "lines title 'radiation'\nunset multiplot\n",
+                   "lines title 'radiation'\nunset logscale y\nunset multiplot\n",
                 c, c + 1, c + 2, c + 3, c + 4, c + 5, c + 6, c + 7, c + 8);
     }
     if (fclose(g) != 0) {

@@ -175,8 +175,6 @@ static int publish(nadir_bridge_t *b, const char *chan, int len)
 static void latency_note(nadir_bridge_t *b, int64_t utime_us)
 {
     int64_t lat_ns, now_ns = wall_ns();
-    double l2;
-    long bin;
     /* only a stamp within the last hour: no overflow below (the stamp
      * comes from the bus) */
     if (utime_us <= 0 || utime_us > now_ns / 1000 + 1
@@ -184,6 +182,13 @@ static void latency_note(nadir_bridge_t *b, int64_t utime_us)
         return;   /* clocks of different hosts, or a nonsense stamp */
     }
     lat_ns = now_ns - utime_us * 1000;
+    nadir_bridge_latency_record_ns(b, lat_ns);
+}
+
+void nadir_bridge_latency_record_ns(nadir_bridge_t *b, int64_t lat_ns)
+{
+    double l2;
+    long bin;
     if (lat_ns < 0 || lat_ns > INT64_C(3600000000000)) {
         return;
     }
@@ -219,8 +224,11 @@ double nadir_bridge_latency_pct(const nadir_bridge_t *b, double pct)
     for (i = 0; i < NADIR_BRIDGE_LAT_BINS; i++) {
         acc += b->lat_hist[i];
         if (acc >= want) {
-            /* geometric centre of the bin */
-            return exp2(((double)i + 0.5) / NADIR_BRIDGE_LAT_BINS_PER_OCTAVE) * 1e-9;
+            /* the geometric centre of the bin (within half a bin, 2.2 %, of
+               every value in it), but never above the largest latency seen:
+               the top bin's centre may lie above all of its values */
+            double c = exp2(((double)i + 0.5) / NADIR_BRIDGE_LAT_BINS_PER_OCTAVE) * 1e-9;
+            return c < b->lat_max_s ? c : b->lat_max_s;
         }
     }
     return b->lat_max_s;

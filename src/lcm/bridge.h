@@ -48,9 +48,10 @@
 #define NADIR_BRIDGE_BUF_LEN 4096
 /** Rejection reasons counted (index = REJ_* of fsw_event_t). */
 #define NADIR_BRIDGE_N_REASONS 16
-/** Latency histogram: bins per factor of two, and bins (1 ns .. 2^40 ns). */
+/** Latency histogram: bins per factor of two, and bins (1 ns .. 2^42 ns =
+ *  4398 s: above the hour beyond which a latency is not recorded). */
 #define NADIR_BRIDGE_LAT_BINS_PER_OCTAVE 16
-#define NADIR_BRIDGE_LAT_BINS (40 * NADIR_BRIDGE_LAT_BINS_PER_OCTAVE)
+#define NADIR_BRIDGE_LAT_BINS (42 * NADIR_BRIDGE_LAT_BINS_PER_OCTAVE)
 /** Most rejection events published per second of the flight clock (the
  *  counters still count every rejection; the next event carries them). */
 #define NADIR_BRIDGE_MAX_REJECT_EVENTS_PER_S 20
@@ -275,8 +276,17 @@ int nadir_bridge_publish_status(nadir_bridge_t *b,
 int nadir_bridge_event(nadir_bridge_t *b, int kind, int reason, int64_t seq,
                        int wheel, double value, int32_t flags);
 
-/** Latency percentile (0..1) of the accepted commands, s (0 if none). */
+/**
+ * Latency percentile (0..1) of the accepted commands, s (0 if none): the
+ * geometric centre of the histogram bin that holds it (bins of 1/16
+ * octave: within 2.2 % of the exact percentile of the samples), and never
+ * above the largest latency recorded, so that p50 <= p99 <= max.
+ */
 double nadir_bridge_latency_pct(const nadir_bridge_t *b, double pct);
+
+/** Record one command latency, ns (the bridge does, for each accepted
+ *  command); values outside 0 .. 1 h are ignored, below 1 ns count as 1. */
+void nadir_bridge_latency_record_ns(nadir_bridge_t *b, int64_t lat_ns);
 
 /**
  * Datagrams the kernel dropped on this process's UDP sockets (the drops
