@@ -6,7 +6,11 @@
 #   make run             three orbits of sim/scenarios/sil_default.scn into
 #                        $(B)/run/ (RUN_ARGS="--realtime", LCM_URL=udpm://...)
 #   make spy             lcm-spy with the nadir types (LCM_URL=... to choose
-#                        the bus, e.g. file://$(CURDIR)/build/run/sil.lcm)
+#                        the bus); a log at the flight rates: the speed that
+#                        build/run/summary.txt gives, e.g. LCM_URL=
+#                        "file://$(CURDIR)/build/run/sil.lcm?speed=0.013"
+#   make watch           lcm-spy and a real-time run on one private URL
+#                        (WATCH_URL, ttl=0); RUN_ARGS="--duration 600"
 #   make bench-lcm       publication cost and command latency figures
 #
 # Generated code (lcm-gen) goes to $(B)/lcmgen and is compiled with its own,
@@ -67,8 +71,10 @@ $(LCMGEN_STAMP): $(LCM_TYPES)
 	lcm-gen -c --c-no-pubsub --c-cpath $(LCMGEN_C) --c-hpath $(LCMGEN_C) $(LCM_TYPES)
 	touch $@
 
+# (touched: newer than the stamp, so that a second make finds it up to date)
 $(LCMGEN_SRC): $(LCMGEN_STAMP)
 	@test -f $@ || { echo "lcm-gen did not write $@ (file name must be the struct name)"; exit 1; }
+	@touch $@
 
 $(B)/obj/lcmgen/%.o: $(LCMGEN_C)/%.c $(LCMGEN_STAMP)
 	@mkdir -p $(@D)
@@ -114,7 +120,7 @@ $(NADIR_TOOLS_JAR): src/lcm/java/NadirLogCheck.java $(NADIR_TYPES_JAR)
 	javac -nowarn -encoding UTF-8 -cp $(LCM_JAR) -d $(LCMGEN_DIR)/tools $<
 	jar cf $@ -C $(LCMGEN_DIR)/tools .
 
-.PHONY: run-sil spy bench-lcm
+.PHONY: run-sil spy watch bench-lcm
 SIL_SCENARIO ?= sim/scenarios/sil_default.scn
 RUN_ARGS ?=
 LCM_URL ?=
@@ -124,6 +130,13 @@ run-sil: all
 spy: $(NADIR_TYPES_JAR)
 	java -Djava.net.preferIPv4Stack=true -cp $(LCM_JAR):$(JCHART_JAR):$(NADIR_TYPES_JAR) \
 	    lcm.spy.Spy $(if $(LCM_URL),--lcm-url='$(LCM_URL)')
+
+# lcm-spy first, then the run at the wall clock, both on WATCH_URL
+WATCH_URL ?= udpm://239.255.76.67:7667?ttl=0
+WATCH_DIR ?= $(B)/run
+watch: all
+	LCM_JAR=$(LCM_JAR) JCHART_JAR=$(JCHART_JAR) sh tools/watch.sh $(B) $(SIL_SCENARIO) \
+	    $(WATCH_DIR) '$(WATCH_URL)' $(RUN_ARGS)
 
 bench-lcm: all $(B)/tests/test_lcm_net $(B)/tests/test_lcm_auth
 	$(B)/tests/test_lcm_net --bench

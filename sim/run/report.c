@@ -132,6 +132,10 @@ int report_scan(const char *log_path, FILE *csv, report_t *r, FILE *err)
             }
             type = decode_any(e, &st, &ev);
             if (pass == 0) {
+                if (r->n.events == 0) {
+                    r->log_t0_us = e->timestamp;
+                }
+                r->log_t1_us = e->timestamp;
                 r->n.events++;
                 switch (type) {
                 case 0: r->n.state++; break;
@@ -149,6 +153,7 @@ int report_scan(const char *log_path, FILE *csv, report_t *r, FILE *err)
                 r->cpu_step_max_s = ev.cpu_step_max_s;
                 r->lat_p50_s = ev.cmd_latency_p50_s;
                 r->lat_p99_s = ev.cmd_latency_p99_s;
+                r->lat_max_s = ev.cmd_latency_max_s;
                 r->n_lat = ev.n_latency;
                 r->n_rejected = ev.n_cmd_rejected;
                 r->n_watchdog = ev.n_watchdog_trips;
@@ -258,9 +263,21 @@ void report_print(const report_t *r, FILE *out)
             "max %.1f us over %lld steps\n", r->cpu_step_mean_s * 1e6,
             r->cpu_step_max_s * 1e6, (long long)r->steps);
     if (r->n_lat > 0) {
-        fprintf(out, "command latency (publication to applied): p50 %.1f us, p99 %.1f us "
-                "over %lld commands\n", r->lat_p50_s * 1e6, r->lat_p99_s * 1e6,
-                (long long)r->n_lat);
+        fprintf(out, "command latency (publication to applied): p50 %.1f us, p99 %.1f us, "
+                "max %.1f us over %lld commands\n", r->lat_p50_s * 1e6, r->lat_p99_s * 1e6,
+                r->lat_max_s * 1e6, (long long)r->n_lat);
+    }
+    {
+        /* lcm-spy replays a log at its wall-clock pace times speed: to see
+           the run's own rates (states at sil_state_hz) it needs the ratio
+           of the wall span to the simulated one */
+        double wall_s = (double)(r->log_t1_us - r->log_t0_us) * 1e-6;
+        if (wall_s > 0.0 && r->t_end_s > 0.0) {
+            double sp = wall_s / r->t_end_s;
+            fprintf(out, "log: %.0f s of flight time written in %.3f s of wall time; "
+                    "lcm-spy at the flight rates: speed=%.3g (replay %.0f s), 60 times "
+                    "faster: speed=%.3g\n", r->t_end_s, wall_s, sp, r->t_end_s, 60.0 * sp);
+        }
     }
     fprintf(out, "rejected commands %lld, watchdog trips %lld, limit events %lld\n",
             (long long)r->n_rejected, (long long)r->n_watchdog,
@@ -322,8 +339,10 @@ static int write_plots(const char *dir, int nw, FILE *err)
     }
     /* after the transient the motor torques hold friction and the slow
        environmental torques: a linear scale of their own shows them */
-    fputs("\nset title 'wheel motor torques after the first 300 s'\nset xrange [300:*]\n"
-          "plot ", g);
+    fputs("\nstats 'sil.csv' using 1 nooutput\n"
+          "set title (STATS_max > 600 ? 'wheel motor torques after the first 300 s' "
+          ": 'wheel motor torques, whole run')\n"
+          "set xrange [(STATS_max > 600 ? 300 : 0):*]\nplot ", g);
     for (i = 0; i < nw; i++) {
         fprintf(g, "%s'sil.csv' using 1:%d with lines title 'wheel %d'", i ? ", " : "",
                 14 + nw + i, i + 1);

@@ -32,7 +32,8 @@ typedef struct {
     double wheel_min_rad_s, wheel_max_rad_s;
     double torque_max_N_m;         /**< largest |wheel motor torque| */
     double cpu_step_mean_s, cpu_step_max_s;
-    double lat_p50_s, lat_p99_s;
+    double lat_p50_s, lat_p99_s, lat_max_s;
+    int64_t log_t0_us, log_t1_us;  /**< wall clock of the log's first, last event */
     int64_t n_lat, n_rejected, n_watchdog, n_limit_events, steps;
     int n_wheels;
 } report_t;
