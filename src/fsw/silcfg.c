@@ -177,7 +177,6 @@ int sil_cfg_load(const char *path, sil_cfg_t *c, FILE *err)
     char why[IN_WHY_LEN];
     long seen[SK_COUNT];
     size_t len = 0, l = 0;
-    long ln = 0;
     FILE *mem;
     int rc, fd, got;
 
@@ -199,7 +198,7 @@ int sil_cfg_load(const char *path, sil_cfg_t *c, FILE *err)
     while ((got = in_line(&rd, &l)) == 1) {
         char work[SCN_MAX_LINE + 1];
         char *p, *eq, *hash;
-        ln = (long)rd.line;
+        const long ln = (long)rd.line;
         memcpy(work, rd.buf, l + 1);
         hash = strchr(work, '#');
         if (hash != NULL) {
