@@ -121,4 +121,7 @@ clean:
 
 # the headers each object and program read (DEPFLAGS above), from every
 # build under $(B)
+# (no rule remakes them: else make tries built-in chains such as X.d from
+# X.d.o and runs a compiler on files that do not exist)
+%.d: ;
 -include $(shell find $(B) -name '*.d' 2>/dev/null)

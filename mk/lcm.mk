@@ -10,7 +10,8 @@
 #                        build/run/summary.txt gives, e.g. LCM_URL=
 #                        "file://$(CURDIR)/build/run/sil.lcm?speed=0.013"
 #   make watch           lcm-spy and a real-time run on one private URL
-#                        (WATCH_URL, ttl=0); RUN_ARGS="--duration 600"
+#                        (WATCH_URL, ttl=0); RUN_ARGS="--duration 600";
+#                        results in $(B)/watch/
 #   make bench-lcm       publication cost and command latency figures
 #
 # Generated code (lcm-gen) goes to $(B)/lcmgen and is compiled with its own,
@@ -133,7 +134,7 @@ spy: $(NADIR_TYPES_JAR)
 
 # lcm-spy first, then the run at the wall clock, both on WATCH_URL
 WATCH_URL ?= udpm://239.255.76.67:7667?ttl=0
-WATCH_DIR ?= $(B)/run
+WATCH_DIR ?= $(B)/watch
 watch: all
 	LCM_JAR=$(LCM_JAR) JCHART_JAR=$(JCHART_JAR) sh tools/watch.sh $(B) $(SIL_SCENARIO) \
 	    $(WATCH_DIR) '$(WATCH_URL)' $(RUN_ARGS)
