@@ -71,14 +71,9 @@ n_state=$(sed -n 's/^log: [0-9]* messages: \([0-9]*\) states.*/\1/p' "$tmp/rep")
 n_cmd=$(sed -n 's/^log: .* states, \([0-9]*\) wheel commands.*/\1/p' "$tmp/rep")
 n_undec=$(sed -n 's/.*; \([0-9]*\) not decoded$/\1/p' "$tmp/rep")
 check '[ "${n_state:-0}" -ge 6 ] && [ "${n_state:-0}" -le 8 ]' "states seen live: '$n_state' (want 7 for 6 s at 1 Hz)"
-# not decoded: liblcm's LCM_SELF_TEST messages on udpm (one per process
-# that opened the URL: lcm-spy shows them as a row of their own)
-n_self=$(PYTHONPATH="$b/lcmgen/python" "$b/py/bin/python" -c '
-import lcm, sys
-print(sum(1 for e in lcm.EventLog(sys.argv[1], "r") if e.channel == "LCM_SELF_TEST"))' "$tmp/seen.lcm" 2>/dev/null)
-echo "LCM_SELF_TEST messages seen: ${n_self:-?}"
-check '[ "${n_cmd:-0}" -ge 5 ] && [ "${n_undec:-1}" -eq "${n_self:--1}" ]' "commands '$n_cmd', undecoded '$n_undec', LCM_SELF_TEST '$n_self'"
-# the pace: wall-clock spacing of the states in the viewer's log
+# the pace: wall-clock spacing of the states in the viewer's log (with
+# examples/read_log.py: the venv and the Python types of make python-example)
+mk "$b/py/stamp" "$b/lcmgen/python.stamp" >"$tmp/py.log" 2>&1 || no "venv: $(tail -n 5 "$tmp/py.log")"
 if [ -x "$b/py/bin/python" ] && [ -d "$b/lcmgen/python" ]; then
     PYTHONPATH="$b/lcmgen/python" "$b/py/bin/python" examples/read_log.py "$tmp/seen.lcm" \
         --csv "$tmp/seen.csv" >"$tmp/py" 2>&1
@@ -89,5 +84,14 @@ if [ -x "$b/py/bin/python" ] && [ -d "$b/lcmgen/python" ]; then
     echo "wall spacing of the states seen (mean min max, s): $sp"
     mean=${sp%% *}
     check 'awk -v m="$mean" "BEGIN { exit !(m > 0.9 && m < 1.1) }"' "states not at 1 Hz of wall time: $sp"
+else
+    no "no venv at $b/py (make python-example's)"
 fi
+# not decoded: liblcm's LCM_SELF_TEST messages on udpm (one per process
+# that opened the URL: lcm-spy shows them as a row of their own)
+n_self=$(PYTHONPATH="$b/lcmgen/python" "$b/py/bin/python" -c '
+import lcm, sys
+print(sum(1 for e in lcm.EventLog(sys.argv[1], "r") if e.channel == "LCM_SELF_TEST"))' "$tmp/seen.lcm" 2>/dev/null)
+echo "LCM_SELF_TEST messages seen: ${n_self:-?}"
+check '[ "${n_cmd:-0}" -ge 5 ] && [ "${n_undec:-1}" -eq "${n_self:--1}" ]' "commands '$n_cmd', undecoded '$n_undec', LCM_SELF_TEST '$n_self'"
 finish
