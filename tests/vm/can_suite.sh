@@ -54,7 +54,7 @@ for m in NMT RW1_Status RW4_Status RW2_Cmd RW3_HK RW4_Heartbeat; do
 done
 # speed reached on the wire: wheel 3's last status in speed mode (after
 # the master stops, the wheels time out and coast)
-last=$(grep ' RW3_Status .* Mode=1 ' "$work/sil.dec" | tail -n 1 | sed 's/.*Speed=\([^ ]*\).*/\1/')
+last=$(grep ' RW3_Status .* Mode=Speed(1) ' "$work/sil.dec" | tail -n 1 | sed 's/.*Speed=\([^ ]*\).*/\1/')
 [ -n "$last" ] || last=0
 check 'awk "BEGIN {exit !($last > 99.5 && $last < 100.5)}"' "wheel 3 speed on the wire $last"
 echo "SUITE: $pass passed, $fail failed"

@@ -126,7 +126,7 @@ for m in RW1_Status RW2_Cmd RW3_HK RW4_Heartbeat NMT; do
     check 'grep -q " $m " "$work/silv.dec"' "capture lacks $m"
 done
 # torque mode on the wire (the controller commands torques)
-check 'grep -q " RW1_Cmd .*Mode=2 " "$work/silv.dec"' "no torque command on the wire"
+check 'grep -q " RW1_Cmd .*Mode=Torque(2) " "$work/silv.dec"' "no torque command on the wire"
 # authenticated commands: every one the controller sent was taken, and
 # nadir-fsw never ran insecure
 check 'grep -q "commands [1-9][0-9]* accepted, 0 rejected" "$work/fsw.log"' \
