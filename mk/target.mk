@@ -105,18 +105,18 @@ target-test: $(FL)/t/target-m7 $(FL)/t/target-m4f $(FL)/t/target-digest $(FL)/t/
 # the 10 Hz flight loop: on the Cortex-M7 board and, for comparison, on
 # the host (sim/target/loop.c with -DLOOP_HOST)
 TG_LOOP_DEP := sim/target/loop.c bench/scene.h src/fsw/wheel_model.c src/fsw/wheel_model.h \
-               src/fsw/wheel_if.h
+               src/wheel/wheel_if.h
 define tg_loop
 $(TG)/$(1)/sim/loop.elf: $(TG_LOOP_DEP) $(TG)/$(1)/obj/bsp.o $(TG)/$(1)/libnadir.a
 	@mkdir -p $$(@D)
-	$(FL_ARM_CC) $(call TG_CFLAGS,$(1)) -Isim/target/mps2 -Ibench -Isrc/fsw $(DEPFLAGS) \
+	$(FL_ARM_CC) $(call TG_CFLAGS,$(1)) -Isim/target/mps2 -Ibench -Isrc/wheel -Isrc/fsw $(DEPFLAGS) \
 	    sim/target/loop.c src/fsw/wheel_model.c $(TG)/$(1)/obj/bsp.o $(TG)/$(1)/libnadir.a \
 	    $(call TG_LDFLAGS,$(1)) -Wl,-Map=$$@.map -lm -o $$@
 endef
 $(foreach b,$(TG_BOARDS),$(eval $(call tg_loop,$(b))))
 $(TG)/host/loop: $(TG_LOOP_DEP) $(B)/libnadir.a
 	@mkdir -p $(@D)
-	$(CC) $(NADIR_CFLAGS) -DLOOP_HOST -Ibench -Isrc/fsw sim/target/loop.c \
+	$(CC) $(NADIR_CFLAGS) -DLOOP_HOST -Ibench -Isrc/wheel -Isrc/fsw sim/target/loop.c \
 	    src/fsw/wheel_model.c $(B)/libnadir.a $(LDFLAGS) -lm -o $@
 $(FL)/t/target-loop: $(TG)/m7/sim/loop.elf $(TG)/host/loop FORCE
 	$(call fl_wrap,sh tools/target-loop.sh $(TG))

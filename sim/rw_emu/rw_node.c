@@ -6,6 +6,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "wheel_if.h"
+
 /* thermal model: first order, winding resistance and thermal resistance */
 #define WINDING_OHM 2.0
 #define THERMAL_K_W 5.0
@@ -182,11 +184,6 @@ void rw_node_rx(rw_node_t *n, const nadir_can_frame_t *f, uint64_t now_ns)
 
 /* ---- physics ----------------------------------------------------------- */
 
-static double clamp(double x, double lim)
-{
-    return x > lim ? lim : (x < -lim ? -lim : x);
-}
-
 static void physics(rw_node_t *n, double dt)
 {
     const rw_node_cfg_t *c = &n->cfg;
@@ -197,7 +194,7 @@ static void physics(rw_node_t *n, double dt)
     n->applied = enabled ? n->mode : NADIR_RWBUS_MODE_IDLE;
     switch (n->applied) {
     case NADIR_RWBUS_MODE_TORQUE:
-        demand = clamp(n->setpoint, c->max_torque_N_m);
+        demand = nadir_wheel_clamp(n->setpoint, c->max_torque_N_m);
         break;
     case NADIR_RWBUS_MODE_SPEED:
         e = n->setpoint - n->omega_rad_s;
@@ -205,10 +202,10 @@ static void physics(rw_node_t *n, double dt)
         if (fabs(demand) < c->max_torque_N_m || demand * e < 0.0) {
             n->integ += e * dt; /* conditional integration (anti-windup) */
         }
-        demand = clamp(demand, c->max_torque_N_m);
+        demand = nadir_wheel_clamp(demand, c->max_torque_N_m);
         break;
     case NADIR_RWBUS_MODE_BRAKE:
-        demand = clamp(-c->inertia_kg_m2 * c->kp_1_s * n->omega_rad_s,
+        demand = nadir_wheel_clamp(-c->inertia_kg_m2 * c->kp_1_s * n->omega_rad_s,
                        c->max_torque_N_m);
         break;
     default:
@@ -300,8 +297,8 @@ static void status_msg(const rw_node_t *n, nadir_rwbus_msg_t *m)
 {
     m->kind = NADIR_RWBUS_STATUS;
     m->node = n->id;
-    m->u.status.speed_rad_s = clamp(n->omega_rad_s, 800.0);
-    m->u.status.current_A = clamp(n->current_A, 20.0);
+    m->u.status.speed_rad_s = nadir_wheel_clamp(n->omega_rad_s, 800.0);
+    m->u.status.current_A = nadir_wheel_clamp(n->current_A, 20.0);
     m->u.status.echo_seq = n->seq;
     m->u.status.mode = n->applied;
     m->u.status.faults = n->faults;
@@ -448,7 +445,7 @@ void rw_node_step(rw_node_t *n, uint64_t now_ns, nadir_can_tx_fn tx,
         m.u.hk.temp_C = n->temp_C < -100.0 ? -100.0
                                            : (n->temp_C > 200.0 ? 200.0 : n->temp_C);
         m.u.hk.bus_V = n->cfg.bus_V - 0.1 * fabs(n->current_A);
-        m.u.hk.torque_N_m = clamp(n->torque_N_m, 0.3);
+        m.u.hk.torque_N_m = nadir_wheel_clamp(n->torque_N_m, 0.3);
         m.u.hk.tx_errors = 0;
         m.u.hk.rx_errors = 0;
         send(n, &m, tx, ctx);

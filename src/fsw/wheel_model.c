@@ -7,17 +7,6 @@
 #include <math.h>
 #include <string.h>
 
-static double clamp(double x, double lim)
-{
-    if (x > lim) {
-        return lim;
-    }
-    if (x < -lim) {
-        return -lim;
-    }
-    return x;
-}
-
 int nadir_wheel_model_init(nadir_wheel_model_t *m, const nadir_sc_t *sc)
 {
     size_t i;
@@ -115,7 +104,7 @@ static int model_poll(void *ctx, uint64_t now_ns, nadir_wheel_status_t st[],
             tau = 0.0;
             break;
         }
-        tau = clamp(tau, w->max_torque_N_m);
+        tau = nadir_wheel_clamp(tau, w->max_torque_N_m);
         memset(&st[i], 0, sizeof st[i]);
         st[i].state = NADIR_WHEEL_STATE_OP;
         st[i].faults = 0;

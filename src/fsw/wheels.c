@@ -139,11 +139,6 @@ static double friction(const nadir_wheel_t *wh, double om)
     return wh->coulomb_N_m * sgn + wh->viscous_N_m_s * om;
 }
 
-static double clamp(double x, double lim)
-{
-    return x > lim ? lim : (x < -lim ? -lim : x);
-}
-
 int fsw_wheels_plant_torques(fsw_wheels_t *w, const nadir_wheel_status_t st[],
                              size_t n, const double plant_speed_rad_s[],
                              double dt_s, double tau_N_m[])
@@ -218,7 +213,7 @@ int fsw_wheels_plant_torques(fsw_wheels_t *w, const nadir_wheel_status_t st[],
         if (fabs(tau) > wh->max_torque_N_m) {
             b->n_clamped++;
         }
-        tau = clamp(tau, wh->max_torque_N_m);
+        tau = nadir_wheel_clamp(tau, wh->max_torque_N_m);
         tau_N_m[i] = tau;
         if (w->have[i]) {
             w->impulse_plant[i] += tau * dt_s;

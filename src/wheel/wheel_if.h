@@ -100,4 +100,12 @@ typedef struct {
     int (*poll)(void *ctx, uint64_t now_ns, nadir_wheel_status_t st[], size_t n);
 } nadir_wheel_if_t;
 
+/** x limited to [-lim, lim] (lim >= 0): the one clamp of the wheel
+ *  code (the flight module's command limits, the wheel model and the
+ *  emulator's drive); a NaN x is returned as it is. */
+static inline double nadir_wheel_clamp(double x, double lim)
+{
+    return x > lim ? lim : (x < -lim ? -lim : x);
+}
+
 #endif /* NADIR_WHEEL_WHEEL_IF_H */
