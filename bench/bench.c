@@ -36,6 +36,7 @@
 #include <time.h>
 
 #include "scene.h"
+#include "step_kind.h"
 
 #if defined(NADIR_BENCH_CALLGRIND)
 #include <valgrind/callgrind.h>
@@ -135,51 +136,6 @@ static int step(run_t *r, const nadir_cmd_t *cmd)
     return 0;
 }
 
-/* What kind_of compares of the integrator's memory before and after a step. */
-typedef struct {
-    int64_t q_k, e_k, pre_k;
-    uint32_t q_valid, e_valid, valid, substeps, next_phase, pre_part;
-    int32_t field_m;
-} mark_t;
-
-static void mark(const run_t *r, mark_t *m)
-{
-    const nadir_orbit_memory_t *o = &r->p.work.memory;
-    m->q_k = o->q_k;
-    m->e_k = o->e_k;
-    m->pre_k = o->pre_k;
-    m->q_valid = o->q_valid;
-    m->e_valid = o->e_valid;
-    m->valid = o->valid;
-    m->substeps = o->substeps;
-    m->next_phase = o->next_phase;
-    m->pre_part = o->pre_part;
-    m->field_m = r->p.work.field.m;
-}
-
-static const char *kind_of(const mark_t *before, const run_t *r)
-{
-    mark_t after;
-    mark(r, &after);
-    if ((r->s.flags & NADIR_FLAG_ORBIT_START) != 0) {
-        return "start";
-    }
-    if (before->q_k != after.q_k || before->e_k != after.e_k
-        || before->q_valid != after.q_valid || before->e_valid != after.e_valid) {
-        return "refresh";
-    }
-    if (after.valid && after.substeps > 0) {
-        return "node";
-    }
-    if (before->next_phase != after.next_phase || before->field_m != after.field_m) {
-        return "ahead";
-    }
-    if (before->pre_part != after.pre_part || before->pre_k != after.pre_k) {
-        return "prepare";
-    }
-    return "plain";
-}
-
 static double timer_cost_ns(void)
 {
     double best = 1e9;
@@ -239,7 +195,7 @@ static int time_cfg(const bcfg_t *c, long n, int full_stats)
 {
     unsigned char *kd = NULL;
     static run_t r, r2;
-    mark_t before;
+    step_mark_t before;
     nadir_cmd_t cmd;
     double *d = NULL, t0, t1, worst = -1.0, tot, start_ns = 0.0, refresh_max = 0.0;
     const char *worst_kind = "plain";
@@ -271,14 +227,14 @@ static int time_cfg(const bcfg_t *c, long n, int full_stats)
         }
         for (k = 0; k < n; k++) {
             command(&r, WARMUP_STEPS + k, &cmd);
-            mark(&r, &before);
+            step_mark(&r.p, &before);
             t0 = now_ns();
             if (step(&r, &cmd) != 0) {
                 break;
             }
             t1 = now_ns();
             d[k] = t1 - t0;
-            kd[k] = (unsigned char)kind_index(kind_of(&before, &r));
+            kd[k] = (unsigned char)kind_index(step_kind(&before, &r.p, &r.s));
             if (strcmp(KINDS[kd[k]], "refresh") == 0) {
                 nrefresh++;
                 if (d[k] > refresh_max) {
@@ -342,7 +298,7 @@ static int time_cfg(const bcfg_t *c, long n, int full_stats)
 static int ir_cfg(const bcfg_t *c, long window)
 {
     static run_t r;
-    mark_t before;
+    step_mark_t before;
     nadir_cmd_t cmd;
     char label[160];
     long k;
@@ -361,7 +317,7 @@ static int ir_cfg(const bcfg_t *c, long window)
     for (k = 0; k < window; k++) {
         const char *kind;
         command(&r, k, &cmd);
-        mark(&r, &before);
+        step_mark(&r.p, &before);
         CALLGRIND_TOGGLE_COLLECT;
         if (step(&r, &cmd) != 0) {
             CALLGRIND_TOGGLE_COLLECT;
@@ -369,7 +325,7 @@ static int ir_cfg(const bcfg_t *c, long window)
             return -1;
         }
         CALLGRIND_TOGGLE_COLLECT;
-        kind = kind_of(&before, &r);
+        kind = step_kind(&before, &r.p, &r.s);
         if (strcmp(kind, "plain") != 0
             || (k >= IR_TYPICAL_FROM && k < IR_TYPICAL_FROM + IR_TYPICAL_COUNT)) {
             snprintf(label, sizeof label, "cfg=%s step=%ld kind=%s", c->name, k, kind);

@@ -29,6 +29,7 @@
 
 #include "bsp.h"
 #include "scene.h"
+#include "step_kind.h"
 
 #ifndef BENCH_STEPS
 #define BENCH_STEPS 1000
@@ -76,54 +77,7 @@ static uint64_t insn_now(void)
     return nadir_bsp_ticks() * NADIR_BSP_INSN_PER_TICK;
 }
 
-/* What kind_of compares of the integrator's memory (in the propagator)
- * before and after a step: the same marks as bench/bench.c. */
-typedef struct {
-    int64_t q_k, e_k, pre_k;
-    uint32_t q_valid, e_valid, valid, substeps, next_phase, pre_part;
-    int32_t field_m;
-} mark_t;
-
-static mark_t g_before;
-
-static void mark(const nadir_prop_t *p, mark_t *m)
-{
-    const nadir_orbit_memory_t *o = &p->work.memory;
-    m->q_k = o->q_k;
-    m->e_k = o->e_k;
-    m->pre_k = o->pre_k;
-    m->q_valid = o->q_valid;
-    m->e_valid = o->e_valid;
-    m->valid = o->valid;
-    m->substeps = o->substeps;
-    m->next_phase = o->next_phase;
-    m->pre_part = o->pre_part;
-    m->field_m = p->work.field.m;
-}
-
-static const char *kind_of(const mark_t *before, const nadir_prop_t *p,
-                           const nadir_state_t *after_s)
-{
-    mark_t after;
-    mark(p, &after);
-    if ((after_s->flags & NADIR_FLAG_ORBIT_START) != 0) {
-        return "start";
-    }
-    if (before->q_k != after.q_k || before->e_k != after.e_k
-        || before->q_valid != after.q_valid || before->e_valid != after.e_valid) {
-        return "refresh";
-    }
-    if (after.valid && after.substeps > 0) {
-        return "node";
-    }
-    if (before->next_phase != after.next_phase || before->field_m != after.field_m) {
-        return "ahead";
-    }
-    if (before->pre_part != after.pre_part || before->pre_k != after.pre_k) {
-        return "prepare";
-    }
-    return "plain";
-}
+static step_mark_t g_before;
 
 static int setup(const cfg_t *c, nadir_env_t *env)
 {
@@ -153,7 +107,7 @@ static int one_step(const cfg_t *c, const nadir_env_t *env, uint64_t *insn)
     uint64_t t0, t1;
     nadir_status_t st;
     (void)scene_control(&g_p, &g_s, &cmd);
-    mark(&g_p, &g_before);
+    step_mark(&g_p, &g_before);
     if (BENCH_ONLY >= 0) {
         bench_mark_begin();
     }
@@ -205,7 +159,7 @@ static int bench_cfg(const cfg_t *c)
         sum += insn;
         if (g_insn[k] > worst) {
             worst = g_insn[k];
-            worst_kind = kind_of(&g_before, &g_p, &g_s);
+            worst_kind = step_kind(&g_before, &g_p, &g_s);
         }
     }
     qsort(g_insn, BENCH_STEPS, sizeof g_insn[0], cmp_u32);
@@ -239,7 +193,7 @@ static int bench_long(const cfg_t *c)
             printf("FAIL long %s: step %ld\n", c->name, k);
             return -1;
         }
-        kd = kind_of(&g_before, &g_p, &g_s);
+        kd = step_kind(&g_before, &g_p, &g_s);
         for (i = 0; i < 5; i++) {
             if (strcmp(kd, kinds[i]) == 0) {
                 n[i]++;
