@@ -75,30 +75,6 @@ static void block_signals(int block, sigset_t *old)
     (void)sigprocmask(SIG_BLOCK, &set, old);
 }
 
-/* What a path that exists is, for a message. */
-static const char *kind(mode_t m)
-{
-    if (S_ISLNK(m)) {
-        return "a symbolic link";
-    }
-    if (S_ISDIR(m)) {
-        return "a directory";
-    }
-    if (S_ISFIFO(m)) {
-        return "a fifo";
-    }
-    if (S_ISCHR(m)) {
-        return "a character device";
-    }
-    if (S_ISBLK(m)) {
-        return "a block device";
-    }
-    if (S_ISSOCK(m)) {
-        return "a socket";
-    }
-    return "not a regular file";
-}
-
 /* 0 when path does not exist or is a regular file (not a link to one);
  * else -1, reported. */
 static int target_ok(const char *path)
@@ -119,7 +95,7 @@ static int target_ok(const char *path)
     if (!S_ISREG(st.st_mode)) {
         fprintf(stderr, "nadir propagate: -o '%s' is %s: only a regular file is "
                         "replaced (remove it, or give another path)\n", path,
-                kind(st.st_mode));
+                in_file_kind(st.st_mode));
         return -EINVAL;
     }
     return 0;

@@ -30,10 +30,16 @@ int in_open(const char *path, char *why, size_t why_len)
     return fd;
 }
 
-static const char *kind(mode_t m)
+const char *in_file_kind(mode_t m)
 {
+    if (S_ISLNK(m)) {
+        return "a symbolic link";
+    }
     if (S_ISDIR(m)) {
         return "a directory";
+    }
+    if (S_ISFIFO(m)) {
+        return "a fifo";
     }
     if (S_ISCHR(m)) {
         return "a character device";
@@ -86,7 +92,7 @@ int in_init(in_t *r, int fd, FILE *fp, const in_limits_t *lim)
         (void)clock_gettime(CLOCK_MONOTONIC, &r->t0);
         return 0;
     }
-    snprintf(r->why, sizeof r->why, "%s%s, not a regular file or a pipe", kind(st.st_mode),
+    snprintf(r->why, sizeof r->why, "%s%s, not a regular file or a pipe", in_file_kind(st.st_mode),
              isatty(fd) ? " (a terminal)" : "");
     return -EINVAL;
 }

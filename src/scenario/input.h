@@ -8,6 +8,7 @@
 #define NADIR_SCENARIO_INPUT_H
 
 #include <stddef.h>
+#include <sys/types.h>
 #include <stdio.h>
 #include <time.h>
 
@@ -71,6 +72,10 @@ int in_init(in_t *r, int fd, FILE *fp, const in_limits_t *lim);
  * or fifo too slow; -EIO or the errno of read(2) or poll(2).
  */
 int in_line(in_t *r, size_t *len);
+
+/** What a path that exists and is not a regular file is, for a message
+ *  ("a symbolic link", "a fifo", "a character device", ...). */
+const char *in_file_kind(mode_t m);
 
 /** How a text became a number (cli_number). */
 typedef enum {
